@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(sketchlift VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(SKETCHLIFT_BUILD_TESTS "Build the test suite" ON)
+option(SKETCHLIFT_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Sources are collected per layer by glob; a new .cpp in core/<dir>/ joins the library.
+include(cmake/sketchlift.cmake)
+
+add_subdirectory(core)
+add_subdirectory(api)
+add_subdirectory(server)
+if(SKETCHLIFT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SKETCHLIFT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

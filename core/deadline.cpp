@@ -1,0 +1,33 @@
+#include "core/deadline.h"
+
+#include <cmath>
+#include <limits>
+
+namespace sketchlift {
+
+Deadline::Deadline(double seconds, const std::atomic<bool>* cancel) : cancel_(cancel) {
+  if (std::isfinite(seconds) && seconds > 0) {
+    limited_ = true;
+    end_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                              std::chrono::duration<double>(seconds));
+  }
+}
+
+bool Deadline::expired() const noexcept {
+  if (cancel_ && cancel_->load(std::memory_order_relaxed)) return true;
+  return limited_ && Clock::now() >= end_;
+}
+
+double Deadline::remaining_seconds() const noexcept {
+  if (!limited_) return std::numeric_limits<double>::infinity();
+  return std::chrono::duration<double>(end_ - Clock::now()).count();
+}
+
+void Deadline::check(const char* stage) const {
+  if (cancel_ && cancel_->load(std::memory_order_relaxed))
+    throw DeadlineExceeded(std::string("cancelled during ") + stage);
+  if (limited_ && Clock::now() >= end_)
+    throw DeadlineExceeded(std::string("compute deadline ran out during ") + stage);
+}
+
+}  // namespace sketchlift

@@ -1,0 +1,31 @@
+// core/quad/curve_network.h — the input of quadrangulation: 3D curves and cycles over them.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/geometry/types.h"
+
+namespace sketchlift::quad {
+
+/// One design curve: a polyline of >= 2 points. Closed when first and last points coincide.
+struct Curve {
+  std::string id;
+  Polyline3 points;
+};
+
+/// One step of a cycle: curve index into CurveNetwork::curves, walked backwards if `reversed`.
+struct CurveRef {
+  int curve = -1;
+  bool reversed = false;
+};
+
+/// A closed loop of curves, consecutive ones meeting end to end.
+using Cycle = std::vector<CurveRef>;
+
+/// Curves plus the cycles to surface. Empty `cycles` means "find them" (quad/find_cycles.h).
+struct CurveNetwork {
+  std::vector<Curve> curves;
+  std::vector<Cycle> cycles;
+};
+
+}  // namespace sketchlift::quad

@@ -1,0 +1,39 @@
+// core/quad/quadrangulation.h — the result of quadrangulating a curve network (thesis ch. 3).
+#pragma once
+#include <array>
+#include <vector>
+
+#include "core/mesh/poly_mesh.h"
+#include "core/quad/curve_network.h"
+
+namespace sketchlift::quad {
+
+/// One coarse quad patch of the layout: four corner vertices (indices into the mesh) and
+/// the number of intervals along its u and v sides.
+struct Patch {
+  int cycle = -1;
+  std::array<int, 4> corners{};
+  std::array<int, 2> grid{};  ///< {nu, nv}
+};
+
+/// What the solver decided for one cycle.
+struct CycleReport {
+  Cycle curves;                          ///< the cycle as surfaced
+  int segments = 0;                      ///< number of boundary segments
+  std::vector<std::array<int, 2>> pairs; ///< matched segment pairs (segment indices)
+  int patches = 0;
+  int irregular_vertices = 0;
+  double matching_cost = 0;              ///< average matching cost of the pairs
+};
+
+/// The welded quad mesh of the whole network plus its coarse layout.
+struct Quadrangulation {
+  PolyMesh mesh;  ///< all faces are quads
+  std::vector<Patch> patches;
+  std::vector<CycleReport> cycles;
+  int irregular_vertices = 0;
+  int t_junctions = 0;
+  bool watertight = false;
+};
+
+}  // namespace sketchlift::quad

@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+sketchlift_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/core sketchlift_core)
+sketchlift_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/api sketchlift_api)
+if(TARGET sketchlift_server)
+  sketchlift_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/server sketchlift_server)
+endif()

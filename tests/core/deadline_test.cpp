@@ -1,0 +1,33 @@
+#include "core/deadline.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+namespace sketchlift {
+
+TEST(Deadline, NeverExpiresWithoutLimit) {
+  const Deadline d;
+  EXPECT_FALSE(d.expired());
+  EXPECT_NO_THROW(d.check());
+  EXPECT_TRUE(std::isinf(d.remaining_seconds()));
+}
+
+TEST(Deadline, ExpiresAfterItsTime) {
+  const Deadline d(0.01);
+  EXPECT_GT(d.remaining_seconds(), 0.0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_TRUE(d.expired());
+  EXPECT_THROW(d.check("matching"), DeadlineExceeded);
+}
+
+TEST(Deadline, CancelFlagStopsAtOnce) {
+  std::atomic<bool> cancel{false};
+  const Deadline d(1000, &cancel);
+  EXPECT_NO_THROW(d.check());
+  cancel = true;
+  EXPECT_THROW(d.check(), DeadlineExceeded);
+}
+
+}  // namespace sketchlift
