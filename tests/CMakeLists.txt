@@ -5,3 +5,18 @@ sketchlift_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/api sketchlift_api)
 if(TARGET sketchlift_server)
   sketchlift_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/server sketchlift_server)
 endif()
+
+# The spec lints clean, and real responses of the running server match it.
+find_program(NODE_PROGRAM node)
+set(REDOCLY ${PROJECT_SOURCE_DIR}/tools/node_modules/.bin/redocly)
+if(NODE_PROGRAM AND EXISTS ${REDOCLY})
+  add_test(NAME openapi_lint
+    COMMAND ${REDOCLY} lint ${PROJECT_SOURCE_DIR}/openapi.yaml --config ${PROJECT_SOURCE_DIR}/redocly.yaml)
+  if(TARGET sketchlift)
+    add_test(NAME openapi_contract
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/contract/openapi_contract_test.sh
+              $<TARGET_FILE:sketchlift> ${PROJECT_SOURCE_DIR})
+  endif()
+else()
+  message(WARNING "node or tools/node_modules missing: OpenAPI lint and contract tests skipped")
+endif()

@@ -1,0 +1,632 @@
+openapi: 3.1.0
+info:
+  title: sketchlift
+  version: 1.0.0
+  summary: Interprets artists' drawings as the 3D shapes they intend.
+  description: |
+    A stateless HTTP/JSON service. Three systems share one solver core:
+    design-driven quadrangulation of 3D curve networks, character canvases from
+    cartoon drawings, and character poses from gesture drawings.
+
+    Conventions (see the wire contract):
+    - Drawing frame: `x` right, `y` down, in SVG user units after `viewBox` and
+      transforms; `z` is depth away from the viewer; the view is orthographic along `+z`.
+    - glTF output maps the drawing frame to glTF's Y-up frame by `(x, y, z) -> (x, -y, -z)`.
+    - Indices are 0-based. Quads and triangles are counter-clockwise seen from outside.
+    - The same request with the same options gives a byte-identical response, except
+      for the timing fields `stats.solve_ms`.
+    - Output format by `?format=` (`json` default, `obj`, `glb`, `gltf`) or by an
+      `Accept` header naming one of those media types; `?format=` wins.
+    - Every response carries `X-Request-Id`, echoed from the request when it is a
+      sane token (at most 128 characters of `A-Z a-z 0-9 . _ -`), else generated.
+    - Every error is `application/problem+json` (RFC 9457).
+  license:
+    name: Proprietary
+    identifier: LicenseRef-sketchlift
+servers:
+  - url: http://127.0.0.1:8080
+    description: local `make run`
+security:
+  - {}
+  - bearer: []
+tags:
+  - name: solvers
+    description: The three sketch-to-3D solvers.
+  - name: operations
+    description: Health, readiness, metrics and this document; never need a token.
+paths:
+  /livez:
+    get:
+      tags: [operations]
+      operationId: livez
+      summary: 200 while the process runs.
+      security: [{}]
+      responses:
+        "200":
+          description: alive
+          headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+          content:
+            text/plain:
+              schema: { type: string }
+  /readyz:
+    get:
+      tags: [operations]
+      operationId: readyz
+      summary: 200 when accepting work, 503 while draining.
+      security: [{}]
+      responses:
+        "200":
+          description: ready
+          headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+          content:
+            text/plain:
+              schema: { type: string }
+        "503": { $ref: "#/components/responses/Unavailable" }
+  /metrics:
+    get:
+      tags: [operations]
+      operationId: metrics
+      summary: Prometheus text format 0.0.4.
+      description: |
+        Requests by route and status, a latency histogram by route, in-flight solves,
+        queue depth and solver seconds by stage.
+      security: [{}]
+      responses:
+        "200":
+          description: metrics
+          headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+          content:
+            text/plain:
+              schema: { type: string }
+  /openapi.yaml:
+    get:
+      tags: [operations]
+      operationId: openapi
+      summary: This specification.
+      security: [{}]
+      responses:
+        "200":
+          description: the OpenAPI document
+          headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+          content:
+            application/yaml:
+              schema: { type: string }
+  /v1/quadrangulate:
+    post:
+      tags: [solvers]
+      operationId: quadrangulate
+      summary: Surface a network of closed 3D design curves with a watertight quad mesh.
+      description: |
+        Each closed cycle that is marked (or found) is surfaced by quads whose iso-lines
+        follow the designer's flow lines (thesis chapter 3). `mesh` is one welded mesh for
+        the whole network: a vertex on a shared curve appears once.
+      parameters:
+        - $ref: "#/components/parameters/format"
+        - name: diagnostics
+          in: query
+          required: false
+          description: "`svg` adds `diagnostics.svg` to the JSON response: each cycle's segmentation, pairs and quad layout."
+          schema: { type: string, enum: [svg] }
+        - $ref: "#/components/parameters/X-Request-Id"
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/QuadrangulateRequest" }
+            example:
+              curves:
+                - { id: top, points: [[0, 0, 0], [0.5, 0, 0.1], [1, 0, 0]] }
+                - { id: right, points: [[1, 0, 0], [1, 1, 0]] }
+                - { id: bottom, points: [[0, 1, 0], [1, 1, 0]] }
+                - { id: left, points: [[0, 1, 0], [0, 0, 0]] }
+              cycles: [[top, right, -bottom, left]]
+              options: { edge_length: 0.02, max_seconds: 30 }
+          model/obj:
+            schema:
+              type: string
+              description: "`v x y z` and `l i j ...` records (1-based; each `l` a polyline). Cycles are found."
+      responses:
+        "200":
+          description: the quad mesh and its layout
+          headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/QuadrangulateResponse" }
+            model/obj:
+              schema: { type: string, description: "`v` and `f` records, quads kept." }
+            model/gltf-binary:
+              schema: { type: string, format: binary }
+            model/gltf+json:
+              schema: { type: object, description: "glTF 2.0 with buffers embedded as data URIs." }
+        "400": { $ref: "#/components/responses/BadRequest" }
+        "401": { $ref: "#/components/responses/Unauthorized" }
+        "413": { $ref: "#/components/responses/TooLarge" }
+        "415": { $ref: "#/components/responses/UnsupportedMediaType" }
+        "422": { $ref: "#/components/responses/Unprocessable" }
+        "503": { $ref: "#/components/responses/Unavailable" }
+        "504": { $ref: "#/components/responses/Timeout" }
+        "500": { $ref: "#/components/responses/Internal" }
+  /v1/build-canvas:
+    post:
+      tags: [solvers]
+      operationId: buildCanvas
+      summary: A rigged 3D character canvas from a cartoon drawing and a posed skeleton.
+      description: |
+        Generalized surfaces of revolution around the bones (thesis chapter 4), rigged to
+        the skeleton. `format=glb` gives a rigged glTF (skin whose joints are the skeleton,
+        inverse bind matrices, JOINTS_0/WEIGHTS_0). Routed once its solver ships; until
+        then the server answers 404 problem+json.
+      parameters:
+        - $ref: "#/components/parameters/format"
+        - $ref: "#/components/parameters/X-Request-Id"
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/BuildCanvasRequest" }
+      responses:
+        "200":
+          description: the canvas mesh, its skin and the drawing segmentation
+          headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/BuildCanvasResponse" }
+            model/obj:
+              schema: { type: string }
+            model/gltf-binary:
+              schema: { type: string, format: binary }
+            model/gltf+json:
+              schema: { type: object }
+        "400": { $ref: "#/components/responses/BadRequest" }
+        "401": { $ref: "#/components/responses/Unauthorized" }
+        "404": { $ref: "#/components/responses/NotFound" }
+        "413": { $ref: "#/components/responses/TooLarge" }
+        "415": { $ref: "#/components/responses/UnsupportedMediaType" }
+        "422": { $ref: "#/components/responses/Unprocessable" }
+        "503": { $ref: "#/components/responses/Unavailable" }
+        "504": { $ref: "#/components/responses/Timeout" }
+        "500": { $ref: "#/components/responses/Internal" }
+  /v1/pose-from-gesture:
+    post:
+      tags: [solvers]
+      operationId: poseFromGesture
+      summary: The 3D pose a gesture drawing conveys, for a rigged glTF character.
+      description: |
+        Thesis chapter 5. `format=glb` returns the input rig with its joint nodes set to
+        the pose. Routed once its solver ships; until then the server answers 404
+        problem+json.
+      parameters:
+        - $ref: "#/components/parameters/format"
+        - $ref: "#/components/parameters/X-Request-Id"
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/PoseFromGestureRequest" }
+          multipart/form-data:
+            schema:
+              type: object
+              required: [rig, drawing]
+              properties:
+                rig: { type: string, format: binary, description: GLB bytes }
+                drawing: { type: string, description: SVG document }
+      responses:
+        "200":
+          description: the pose
+          headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/PoseFromGestureResponse" }
+            model/gltf-binary:
+              schema: { type: string, format: binary }
+            model/gltf+json:
+              schema: { type: object }
+        "400": { $ref: "#/components/responses/BadRequest" }
+        "401": { $ref: "#/components/responses/Unauthorized" }
+        "404": { $ref: "#/components/responses/NotFound" }
+        "413": { $ref: "#/components/responses/TooLarge" }
+        "415": { $ref: "#/components/responses/UnsupportedMediaType" }
+        "422": { $ref: "#/components/responses/Unprocessable" }
+        "503": { $ref: "#/components/responses/Unavailable" }
+        "504": { $ref: "#/components/responses/Timeout" }
+        "500": { $ref: "#/components/responses/Internal" }
+components:
+  securitySchemes:
+    bearer:
+      type: http
+      scheme: bearer
+      description: Required on /v1 routes when the server is started with SKETCHLIFT_API_KEY.
+  parameters:
+    format:
+      name: format
+      in: query
+      required: false
+      description: Output format; wins over `Accept`.
+      schema: { type: string, enum: [json, obj, glb, gltf], default: json }
+    X-Request-Id:
+      name: X-Request-Id
+      in: header
+      required: false
+      description: Echoed back when it is a sane token, else a new id is made.
+      schema: { type: string, maxLength: 128, pattern: "^[A-Za-z0-9._-]+$" }
+  headers:
+    X-Request-Id:
+      description: The request id (echoed or generated); also the `instance` of problems.
+      schema: { type: string }
+    Retry-After:
+      description: Seconds after which to try again.
+      schema: { type: integer, minimum: 1 }
+  responses:
+    BadRequest:
+      description: body is not parseable (JSON, SVG, OBJ, glTF syntax)
+      headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+      content: { application/problem+json: { schema: { $ref: "#/components/schemas/Problem" } } }
+    Unauthorized:
+      description: an API key is configured and the request lacks the right bearer token
+      headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+      content: { application/problem+json: { schema: { $ref: "#/components/schemas/Problem" } } }
+    NotFound:
+      description: no such route (or its solver is not shipped in this version)
+      headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+      content: { application/problem+json: { schema: { $ref: "#/components/schemas/Problem" } } }
+    TooLarge:
+      description: body or a count (points, curves, strokes, joints, triangles) over its limit
+      headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+      content: { application/problem+json: { schema: { $ref: "#/components/schemas/Problem" } } }
+    UnsupportedMediaType:
+      description: media type not accepted by the endpoint
+      headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+      content: { application/problem+json: { schema: { $ref: "#/components/schemas/Problem" } } }
+    Unprocessable:
+      description: |
+        well-formed but unusable: wrong types, NaN/Inf, degenerate or inconsistent geometry,
+        a skeleton that is not a tree, a rig without a skin, or a cycle the solver cannot surface
+      headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+      content: { application/problem+json: { schema: { $ref: "#/components/schemas/Problem" } } }
+    Unavailable:
+      description: overloaded (admission queue full) or shutting down
+      headers:
+        X-Request-Id: { $ref: "#/components/headers/X-Request-Id" }
+        Retry-After: { $ref: "#/components/headers/Retry-After" }
+      content: { application/problem+json: { schema: { $ref: "#/components/schemas/Problem" } } }
+    Timeout:
+      description: the compute deadline (`options.max_seconds` or the server default) ran out
+      headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+      content: { application/problem+json: { schema: { $ref: "#/components/schemas/Problem" } } }
+    Internal:
+      description: a defect; never the answer to bad input
+      headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
+      content: { application/problem+json: { schema: { $ref: "#/components/schemas/Problem" } } }
+  schemas:
+    Problem:
+      type: object
+      description: RFC 9457 problem details.
+      required: [type, title, status]
+      properties:
+        type: { type: string, examples: ["/problems/invalid-input"] }
+        title: { type: string, examples: ["Invalid input"] }
+        status: { type: integer, minimum: 400, maximum: 599 }
+        detail: { type: string }
+        instance: { type: string, description: the request id }
+        errors:
+          type: array
+          items:
+            type: object
+            required: [pointer, message]
+            properties:
+              pointer: { type: string, description: "JSON pointer into the request, e.g. /cycles/2/1" }
+              message: { type: string }
+    Point3:
+      type: array
+      items: { type: number }
+      minItems: 3
+      maxItems: 3
+    Point2:
+      type: array
+      items: { type: number }
+      minItems: 2
+      maxItems: 2
+    Quaternion:
+      type: array
+      description: "[x, y, z, w]"
+      items: { type: number }
+      minItems: 4
+      maxItems: 4
+    Curve:
+      type: object
+      required: [points]
+      properties:
+        id: { type: string, description: "unique; default: the index as a string" }
+        points:
+          type: array
+          minItems: 2
+          items: { $ref: "#/components/schemas/Point3" }
+          description: A polyline; closed when its first and last points coincide.
+    QuadrangulateRequest:
+      type: object
+      required: [curves]
+      properties:
+        curves:
+          type: array
+          minItems: 1
+          items: { $ref: "#/components/schemas/Curve" }
+        cycles:
+          type: array
+          description: |
+            Each an ordered loop of curve ids; `-id` walks a curve backwards. Consecutive
+            curves must meet end to end (within a tolerance relative to the network size).
+            Left out: the cycles are found from the network (junctions snapped, loops traced).
+          items:
+            type: array
+            minItems: 1
+            items: { type: string }
+        options:
+          type: object
+          properties:
+            edge_length:
+              type: number
+              exclusiveMinimum: 0
+              description: "target quad edge length (default: 1/50 of the bounding-box diagonal)"
+            max_seconds:
+              type: number
+              exclusiveMinimum: 0
+              description: compute deadline; the server's default and cap apply
+            seed: { type: integer, description: seed of any randomised step }
+    Mesh:
+      type: object
+      required: [vertices, faces]
+      properties:
+        vertices:
+          type: array
+          items: { $ref: "#/components/schemas/Point3" }
+        faces:
+          type: array
+          items:
+            type: array
+            items: { type: integer, minimum: 0 }
+            minItems: 3
+            maxItems: 4
+    QuadrangulateResponse:
+      type: object
+      required: [mesh, patches, cycles, stats]
+      properties:
+        mesh: { $ref: "#/components/schemas/Mesh" }
+        patches:
+          type: array
+          items:
+            type: object
+            required: [cycle, corners, grid]
+            properties:
+              cycle: { type: integer, minimum: 0 }
+              corners:
+                type: array
+                description: indices into mesh.vertices
+                items: { type: integer, minimum: 0 }
+                minItems: 4
+                maxItems: 4
+              grid:
+                type: array
+                description: "[nu, nv]"
+                items: { type: integer, minimum: 1 }
+                minItems: 2
+                maxItems: 2
+        cycles:
+          type: array
+          items:
+            type: object
+            required: [curves, segments, pairs, patches, irregular_vertices, matching_cost]
+            properties:
+              curves: { type: array, items: { type: string } }
+              segments: { type: integer, minimum: 0 }
+              pairs:
+                type: array
+                items:
+                  type: array
+                  items: { type: integer, minimum: 0 }
+                  minItems: 2
+                  maxItems: 2
+              patches: { type: integer, minimum: 0 }
+              irregular_vertices: { type: integer, minimum: 0 }
+              matching_cost: { type: number }
+        stats:
+          type: object
+          required: [cycles, patches, quads, vertices, irregular_vertices, t_junctions, watertight, solve_ms]
+          properties:
+            cycles: { type: integer, minimum: 0 }
+            patches: { type: integer, minimum: 0 }
+            quads: { type: integer, minimum: 0 }
+            vertices: { type: integer, minimum: 0 }
+            irregular_vertices: { type: integer, minimum: 0 }
+            t_junctions: { type: integer, minimum: 0 }
+            watertight: { type: boolean }
+            solve_ms: { type: number, minimum: 0 }
+        diagnostics:
+          type: object
+          description: present with `?diagnostics=svg`
+          properties:
+            svg: { type: string }
+    Drawing:
+      type: object
+      description: "`svg` or `strokes`, in the drawing frame."
+      oneOf:
+        - type: object
+          required: [svg]
+          properties:
+            svg: { type: string, description: an SVG document }
+        - type: object
+          required: [strokes]
+          properties:
+            strokes:
+              type: array
+              minItems: 1
+              items:
+                type: array
+                minItems: 2
+                items: { $ref: "#/components/schemas/Point2" }
+    SkeletonJoint:
+      type: object
+      required: [name, position]
+      properties:
+        name: { type: string }
+        parent: { type: [string, "null"], description: another joint's name; null for the root }
+        position: { $ref: "#/components/schemas/Point3" }
+    BuildCanvasRequest:
+      type: object
+      required: [drawing, skeleton]
+      properties:
+        drawing: { $ref: "#/components/schemas/Drawing" }
+        skeleton:
+          type: object
+          required: [joints]
+          properties:
+            joints:
+              type: array
+              minItems: 2
+              description: a tree (one root); positions in the drawing frame; bones are parent-child pairs
+              items: { $ref: "#/components/schemas/SkeletonJoint" }
+        options:
+          type: object
+          properties:
+            ring_vertices: { type: integer, minimum: 3 }
+            symmetric:
+              type: array
+              description: joint pairs whose parts should get matching shapes
+              items:
+                type: array
+                items: { type: string }
+                minItems: 2
+                maxItems: 2
+            max_seconds: { type: number, exclusiveMinimum: 0 }
+            seed: { type: integer }
+    BuildCanvasResponse:
+      type: object
+      required: [mesh, skin, segmentation, curve_skeleton, stats]
+      properties:
+        mesh:
+          allOf:
+            - $ref: "#/components/schemas/Mesh"
+            - type: object
+              properties:
+                bone:
+                  type: array
+                  description: per vertex, index into the bones (in joint order of the child)
+                  items: { type: integer, minimum: 0 }
+                uv:
+                  type: array
+                  description: per vertex, (angle around the bone / 2 pi, position along it 0..1)
+                  items: { $ref: "#/components/schemas/Point2" }
+        skin:
+          type: object
+          required: [joints, indices, weights]
+          properties:
+            joints: { type: array, items: { type: string } }
+            indices:
+              type: array
+              items: { type: array, items: { type: integer, minimum: 0 }, minItems: 4, maxItems: 4 }
+            weights:
+              type: array
+              items: { type: array, items: { type: number }, minItems: 4, maxItems: 4 }
+        segmentation:
+          type: array
+          items:
+            type: object
+            required: [stroke, from, to, bone]
+            properties:
+              stroke: { type: integer, minimum: 0 }
+              from: { type: number, minimum: 0, maximum: 1 }
+              to: { type: number, minimum: 0, maximum: 1 }
+              bone: { type: array, items: { type: string }, minItems: 2, maxItems: 2 }
+              side: { type: string, enum: [left, right] }
+        curve_skeleton:
+          type: array
+          items:
+            type: object
+            required: [bone, points]
+            properties:
+              bone: { type: array, items: { type: string }, minItems: 2, maxItems: 2 }
+              points: { type: array, items: { $ref: "#/components/schemas/Point3" } }
+        stats:
+          type: object
+          properties:
+            vertices: { type: integer }
+            faces: { type: integer }
+            bones: { type: integer }
+            solve_ms: { type: number }
+    PoseFromGestureRequest:
+      type: object
+      required: [rig, drawing]
+      properties:
+        rig:
+          description: A skinned glTF rig; never allowed to name a file or URL (422).
+          oneOf:
+            - type: object
+              required: [glb_base64]
+              properties:
+                glb_base64: { type: string, contentEncoding: base64 }
+            - type: object
+              required: [gltf]
+              properties:
+                gltf: { type: object, description: "glTF 2.0 JSON with every buffer a data: URI" }
+        drawing: { $ref: "#/components/schemas/Drawing" }
+        camera:
+          type: object
+          properties:
+            scale:
+              type: number
+              exclusiveMinimum: 0
+              description: "drawing units per model unit; left out: estimated, and returned"
+        options:
+          type: object
+          properties:
+            candidates: { type: integer, minimum: 1, default: 1 }
+            max_seconds: { type: number, exclusiveMinimum: 0 }
+            seed: { type: integer }
+    PosedJoint:
+      type: object
+      required: [name, node, rotation, translation, position]
+      properties:
+        name: { type: string }
+        node: { type: integer, minimum: 0 }
+        rotation: { $ref: "#/components/schemas/Quaternion" }
+        translation: { $ref: "#/components/schemas/Point3" }
+        position: { $ref: "#/components/schemas/Point3" }
+    PoseFromGestureResponse:
+      type: object
+      required: [joints, embedding_2d, view_from_model, camera, candidates, stats]
+      properties:
+        joints:
+          type: array
+          description: one per skin joint, in skins[0].joints order
+          items: { $ref: "#/components/schemas/PosedJoint" }
+        embedding_2d:
+          type: array
+          items:
+            type: object
+            required: [name, position]
+            properties:
+              name: { type: string }
+              position: { $ref: "#/components/schemas/Point2" }
+        view_from_model:
+          type: array
+          description: column-major 4x4 from the posed rig's world to the drawing frame
+          items: { type: number }
+          minItems: 16
+          maxItems: 16
+        camera:
+          type: object
+          required: [scale]
+          properties:
+            scale: { type: number }
+        candidates:
+          type: array
+          items:
+            type: object
+            required: [joints, score]
+            properties:
+              joints: { type: array, items: { $ref: "#/components/schemas/PosedJoint" } }
+              score: { type: number }
+        stats:
+          type: object
+          properties:
+            coverage: { type: number }
+            solve_ms: { type: number }

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# End-to-end contract test: starts the real `sketchlift serve` on a free loopback port,
+# sends real requests, and checks every response against openapi.yaml.
+# Usage: openapi_contract_test.sh SKETCHLIFT_BINARY SOURCE_DIR
+set -euo pipefail
+bin="$1"; src="$2"
+work="$(mktemp -d)"
+trap 'kill "$pid" 2>/dev/null || true; wait "$pid" 2>/dev/null || true; rm -rf "$work"' EXIT
+
+port=$(node -e 'const s=require("net").createServer().listen(0,"127.0.0.1",()=>{console.log(s.address().port);s.close()})')
+"$bin" serve --host 127.0.0.1 --port "$port" --openapi "$src/openapi.yaml" 2>"$work/server.log" &
+pid=$!
+for _ in $(seq 1 100); do
+  curl -fsS "http://127.0.0.1:$port/livez" >/dev/null 2>&1 && break
+  sleep 0.1
+done
+
+cases="$work/cases.json"
+echo "[" > "$cases"
+first=1
+# request METHOD PATH STATUS [curl args...]: sends, asserts the status, records the case.
+request() {
+  local method="$1" path="$2" want="$3"; shift 3
+  local n; n=$(ls "$work" | grep -c '^body' || true)
+  local body="$work/body$n" headers="$work/headers$n"
+  local got
+  got=$(curl -sS -o "$body" -D "$headers" -w '%{http_code}' -X "$method" "http://127.0.0.1:$port$path" "$@")
+  if [[ "$got" != "$want" ]]; then
+    echo "FAIL $method $path: status $got, expected $want"; cat "$body"; echo; exit 1
+  fi
+  grep -qi '^x-request-id:' "$headers" || { echo "FAIL $method $path: no X-Request-Id"; exit 1; }
+  local ctype; ctype=$(grep -i '^content-type:' "$headers" | head -1 | cut -d' ' -f2- | tr -d '\r')
+  local route="${path%%\?*}"
+  [[ $first == 1 ]] || echo "," >> "$cases"
+  first=0
+  printf '{"path":"%s","method":"%s","status":%s,"content_type":"%s","body_file":"%s"}\n' \
+    "$route" "${method,,}" "$want" "$ctype" "$body" >> "$cases"
+}
+
+square='{"curves":[{"id":"a","points":[[0,0,0],[1,0,0]]},{"id":"b","points":[[1,0,0],[1,1,0]]},
+ {"id":"c","points":[[1,1,0],[0,1,0]]},{"id":"d","points":[[0,1,0],[0,0,0]]}],
+ "cycles":[["a","b","c","d"]],"options":{"edge_length":0.25}}'
+json=(-H 'Content-Type: application/json')
+
+request GET /livez 200
+request GET /readyz 200
+request GET /metrics 200
+request GET /openapi.yaml 200
+request POST /v1/quadrangulate 200 "${json[@]}" --data "$square"
+request POST '/v1/quadrangulate?format=obj' 200 "${json[@]}" --data "$square"
+request POST '/v1/quadrangulate?format=glb' 200 "${json[@]}" --data "$square"
+request POST /v1/quadrangulate 400 "${json[@]}" --data '{"curves": ['
+request POST /v1/quadrangulate 422 "${json[@]}" --data '{"curves": "nope"}'
+request POST /v1/quadrangulate 422 "${json[@]}" \
+  --data '{"curves":[{"id":"a","points":[[0,0,0],[1,0,0]]}],"cycles":[["a","c9"]]}'
+request POST /v1/quadrangulate 415 -H 'Content-Type: image/png' --data 'x'
+echo "]" >> "$cases"
+
+node "$src/tools/check-openapi-response.mjs" "$src/openapi.yaml" "$cases"
+curl -fsS "http://127.0.0.1:$port/livez" >/dev/null
+echo "contract: all responses match openapi.yaml"
