@@ -1,0 +1,23 @@
+// api/mesh_json.h — meshes as JSON, with short deterministic numbers.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/mesh/poly_mesh.h"
+
+namespace sketchlift::api {
+
+/// `x` rounded to 9 significant digits (-0 becomes 0), so that its JSON/OBJ text is at most
+/// ~16 characters and identical on every run. Enough for coordinates (float32 round-trips at
+/// 9 digits; 1e-9 relative is far below any sketch's precision). Non-finite x is returned as is.
+double short_number(double x);
+
+/// The shortest text that reads back as short_number(x) ("0.5", "1e-07", "-3"), as
+/// nlohmann::json would print it.
+std::string format_number(double x);
+
+/// `{"vertices": [[x,y,z], ...], "faces": [[a,b,c,d], ...]}` (API.md mesh), keys in that
+/// order, coordinates through short_number. Callers may add fields (e.g. "bone", "uv").
+nlohmann::ordered_json mesh_json(const PolyMesh& mesh);
+
+}  // namespace sketchlift::api
