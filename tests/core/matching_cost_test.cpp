@@ -1,0 +1,81 @@
+#include "core/quad/matching_cost.h"
+
+#include <gtest/gtest.h>
+
+#include "core/quad/stable_matching.h"
+#include "quad_test_shapes.h"
+
+namespace sketchlift::quad {
+namespace {
+
+struct Matched {
+  Eigen::MatrixXd cost;
+  StableMatching matching;
+};
+
+/// Initial directions, match, one dominant-pair update, match again (as the refinement does).
+Matched match(const Polyline3& loop) {
+  const ClosedCurve c = make_closed_curve(loop);
+  const Segmentation seg = initial_segmentation(c, {});
+  const auto shapes = segment_shapes(c, seg);
+  auto t = initial_bridge_directions(shapes);
+  Eigen::MatrixXd cost = matching_costs(shapes, t, c.diameter());
+  StableMatching m = stable_matching(cost);
+  t = update_bridge_directions(shapes, t, m.partner, cost);
+  cost = matching_costs(shapes, t, c.diameter());
+  return {cost, stable_matching(cost)};
+}
+
+TEST(MatchingCost, SquarePairsOppositeSides) {
+  const Matched m = match(test::polygon2({{0, 0}, {1, 0}, {1, 1}, {0, 1}}));
+  EXPECT_EQ(m.matching.partner, (std::vector<int>{2, 3, 0, 1}));
+  EXPECT_LT(m.cost(0, 2), 0.15);                 // dominant
+  EXPECT_GT(m.cost(0, 1), 2 * m.cost(0, 2));     // adjacent sides are poor matches
+  EXPECT_NEAR((m.cost - m.cost.transpose()).norm(), 0, 1e-12);
+}
+
+TEST(MatchingCost, SquareTermsHaveTheirKnownValues) {
+  const ClosedCurve c = make_closed_curve(test::polygon2({{0, 0}, {1, 0}, {1, 1}, {0, 1}}));
+  const auto shapes = segment_shapes(c, initial_segmentation(c, {}));
+  const auto t = initial_bridge_directions(shapes);
+  // Bottom's neighbours both run up from its ends: t_0 = +y; its inside normal too.
+  EXPECT_NEAR((t[0] - Vec3(0, 1, 0)).norm(), 0, 1e-9);
+  EXPECT_NEAR((shapes[0].normal - Vec3(0, 1, 0)).norm(), 0, 1e-9);
+  EXPECT_NEAR(interior_angle(shapes[0], shapes[1]), std::numbers::pi / 2, 1e-9);
+  EXPECT_NEAR(bridge_curvature(shapes[0], t[0], shapes[2], t[2]), 0, 1e-9);
+  EXPECT_NEAR(segment_similarity(shapes[0], shapes[2], c.diameter()), 0, 1e-9);
+  const Eigen::MatrixXd cost = matching_costs(shapes, t, c.diameter());
+  EXPECT_NEAR(cost(0, 2), 0.1 * 1 / std::sqrt(2.0), 1e-6);  // only the distance term remains
+}
+
+TEST(MatchingCost, SimilarityGrowsWithLengthDifference) {
+  const ClosedCurve c = make_closed_curve(test::polygon2({{0, 0}, {3, 0}, {3, 1}, {0, 1}}));
+  const auto s = segment_shapes(c, initial_segmentation(c, {}));
+  const double d = c.diameter();
+  EXPECT_NEAR(segment_similarity(s[0], s[1], d), 0.5 * 2 / d, 1e-6);  // both straight
+}
+
+TEST(MatchingCost, RectangularHexagonGetsTheRegularLayoutPairs) {
+  // Two long parallel sides and a shallow chevron at each end (Fig. 3.14 e/f): the long
+  // sides pair, and the chevron halves pair across (lower with lower, upper with upper).
+  const Matched m = match(test::polygon2({{0, 0}, {3, 0}, {3.4, 0.5}, {3, 1}, {0, 1}, {-0.4, 0.5}}));
+  EXPECT_EQ(m.matching.partner, (std::vector<int>{3, 5, 4, 0, 2, 1}));
+}
+
+TEST(MatchingCost, SaddleBoundaryPairsOppositeSides) {
+  const Matched m = match(test::mapped_square([](double u, double v) {
+    return Vec3(u, v, 0.5 * (u - 0.5) * (v - 0.5) * 4);
+  }));
+  EXPECT_EQ(m.matching.partner, (std::vector<int>{2, 3, 0, 1}));
+}
+
+TEST(MatchingCost, CylinderPieceBoundaryPairsOppositeSides) {
+  const Matched m = match(test::mapped_square([](double u, double v) {
+    const double a = (u - 0.5) * 2.0;  // 115 degrees of a unit cylinder
+    return Vec3(std::sin(a), 1.5 * v, std::cos(a));
+  }));
+  EXPECT_EQ(m.matching.partner, (std::vector<int>{2, 3, 0, 1}));
+}
+
+}  // namespace
+}  // namespace sketchlift::quad
