@@ -1,0 +1,134 @@
+// core/quad/segmentation_refinement.cpp — thesis 3.2.1 pseudo-code.
+#include "core/quad/segmentation_refinement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace sketchlift::quad {
+namespace {
+
+MatchedSegmentation evaluate(const ClosedCurve& curve, const Segmentation& seg, double diameter,
+                             const RefinementOptions& options, int depth) {
+  MatchedSegmentation m;
+  m.segmentation = seg;
+  m.shapes = segment_shapes(curve, seg, options.cost);
+  m.directions = initial_bridge_directions(m.shapes, options.cost);
+  m.cost = matching_costs(m.shapes, m.directions, diameter, options.cost);
+  StableMatching sm = stable_matching(m.cost, options.matching);
+  for (int round = 0; round < options.direction_updates && !sm.odd_party; ++round) {
+    m.directions = update_bridge_directions(m.shapes, m.directions, sm.partner, m.cost, options.cost);
+    m.cost = matching_costs(m.shapes, m.directions, diameter, options.cost);
+    sm = stable_matching(m.cost, options.matching);
+  }
+  if (sm.odd_party && depth < 2 && seg.size() + static_cast<int>(sm.odd_party->size()) <= options.max_segments) {
+    // Split every member of the odd party in two (from the last, so indices stay valid).
+    std::vector<int> party = *sm.odd_party;
+    std::sort(party.rbegin(), party.rend());
+    Segmentation split = seg;
+    bool any = false;
+    for (int k : party) {
+      if (!split.locked.empty() && split.locked[static_cast<size_t>(k)]) continue;
+      const double s0 = split.start(k), s1 = split.end(k, curve.length());
+      split = split_segment(split, k, 0.5 * (s0 + s1), curve.length());
+      any = true;
+    }
+    if (any) return evaluate(curve, split, diameter, options, depth + 1);
+  }
+  m.partner = sm.partner;
+  m.average = matching_cost_squared_mean(m.cost, m.partner);
+  m.worst = matching_cost_worst(m.cost, m.partner);
+  return m;
+}
+
+bool unlocked(const Segmentation& s, int k) {
+  return s.locked.empty() || !s.locked[static_cast<size_t>(k)];
+}
+
+}  // namespace
+
+MatchedSegmentation match_segmentation(const ClosedCurve& curve, const Segmentation& seg,
+                                       double diameter, const RefinementOptions& options) {
+  return evaluate(curve, seg, diameter, options, 0);
+}
+
+Refinement refine_segmentation(const ClosedCurve& curve, const Segmentation& initial,
+                               const RefinementOptions& options, const Deadline& deadline) {
+  const double len = curve.length();
+  const double diameter = curve.diameter();
+  const double min_len = options.min_segment_fraction * len;
+  Refinement out;
+  auto eval = [&](const Segmentation& s) {
+    deadline.check("segmentation");
+    ++out.evaluated;
+    return evaluate(curve, s, diameter, options, 0);
+  };
+
+  MatchedSegmentation cur = eval(initial);
+  std::optional<MatchedSegmentation> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  double best_worst = std::numeric_limits<double>::infinity();
+  for (;;) {
+    if (cur.size() % 2 == 0) {
+      best = cur;
+      best_cost = cur.average;
+      best_worst = cur.worst;
+    }
+    if (cur.size() >= options.max_segments) break;
+
+    // Candidate single-segment refinements: halves, then targeted length-ratio cuts.
+    std::vector<std::pair<int, double>> cuts;
+    auto add_cut = [&](int k, double at) {
+      const double s0 = cur.segmentation.start(k), s1 = cur.segmentation.end(k, len);
+      if (at - s0 < min_len || s1 - at < min_len) return;
+      for (const auto& [kk, a] : cuts)
+        if (kk == k && std::fabs(a - at) < 0.25 * min_len) return;
+      cuts.emplace_back(k, at);
+    };
+    const int n = cur.size();
+    for (int k = 0; k < n; ++k)
+      if (unlocked(cur.segmentation, k))
+        add_cut(k, 0.5 * (cur.segmentation.start(k) + cur.segmentation.end(k, len)));
+    for (int i = 0; i < n; ++i) {
+      const int j = cur.partner[i];
+      if (j < 0 || !unlocked(cur.segmentation, i)) continue;
+      for (int k = 0; k < n; ++k) {
+        if (k == i || k == j) continue;
+        const int l = cur.partner[k];
+        if (l >= 0 && !(cur.cost(k, i) < cur.cost(k, l))) continue;
+        const double li = cur.shapes[i].length, lj = cur.shapes[j].length, lk = cur.shapes[k].length;
+        const double s0 = cur.segmentation.start(i);
+        for (double r : {lj / lk, lk / lj}) add_cut(i, s0 + li * r / (1 + r));
+      }
+    }
+    std::optional<MatchedSegmentation> next;
+    for (const auto& [k, at] : cuts) {
+      MatchedSegmentation m = eval(split_segment(cur.segmentation, k, at, len));
+      if (m.size() > options.max_segments) continue;
+      if (!next || m.average < next->average - 1e-15) next = std::move(m);
+    }
+    if (!next || !(next->average < cur.average)) {
+      // No single cut lowers the cost: the global mid-edge split.
+      Segmentation all = cur.segmentation;
+      for (int k = n - 1; k >= 0; --k)
+        if (unlocked(all, k) && all.length_of(k, len) >= 2 * min_len)
+          all = split_segment(all, k, 0.5 * (all.start(k) + all.end(k, len)), len);
+      if (all.size() != n && all.size() <= options.max_segments) next = eval(all);
+    }
+    if (!next) break;
+    ++out.iterations;
+    cur = std::move(*next);
+    if (cur.size() % 2 == 0 &&
+        (options.drop * cur.average > best_cost || best_worst < cur.worst))
+      break;
+  }
+  if (!best) {
+    // Never even (only locked or too short segments to cut): use what we have.
+    best = cur;
+  }
+  out.result = std::move(*best);
+  return out;
+}
+
+}  // namespace sketchlift::quad
