@@ -8,15 +8,13 @@ namespace sketchlift::quad {
 /// Tuning of cycle finding. Defaults are ours: the thesis only says the network's
 /// junctions are snapped and its loops traced (section 3.3); see docs/design/networks.md.
 struct FindCyclesOptions {
-  /// Distance under which curve ends are merged into one junction, and under which an end
-  /// lying near the interior of another curve splits that curve (a T-junction).
-  /// <= 0: automatic, max(5 * median sample spacing, 1% of the bounding-box diagonal)
-  /// (5δ is the thesis' merging threshold in 3.3, taken with the median spacing).
+  /// Distance under which curves are taken to meet: curve ends closer than this merge into
+  /// one junction, an end this close to the interior of another curve splits that curve
+  /// (a T-junction), and two curves passing this close cross (an X-junction, both split).
+  /// <= 0: automatic, 2 x the median sample spacing clamped to [0.2%, 2%] of the
+  /// bounding-box diagonal (sketched crossings pass within half a spacing; the thesis
+  /// merges vertices within 5 x the minimum spacing, 3.3, which is too eager for crossings).
   double snap_tolerance = 0;
-  /// A cycle is accepted only while its non-planarity (RMS distance of its points to
-  /// their best-fit plane over the cycle's length) stays below this. Cycles above it are
-  /// left out; a network whose every cycle fails gets InvalidInput.
-  double max_nonplanarity = 0.25;
 };
 
 /// The network after snapping, splitting and cycle tracing.
@@ -31,7 +29,9 @@ struct CycleSearch {
 
 /// Snaps nearly touching curve ends into junctions, splits curves at T-junctions, drops
 /// dangling chains, then traces the face cycles of the network (a rotation system about
-/// local normals at each junction; every curve bounds at most two cycles).
+/// local normals at each junction; every curve bounds at most two cycles). A traced face is
+/// kept when its boundary turns left in total about the normals (the outer face of an open
+/// sheet turns right and is left out); a loop traced on both sides is kept once.
 /// `network.cycles` is ignored. Deterministic. Throws InvalidInput at "/curves" when the
 /// curves form no closed cycle, DeadlineExceeded when `deadline` runs out.
 CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& options,

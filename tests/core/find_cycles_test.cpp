@@ -1,0 +1,228 @@
+#include "core/quad/find_cycles.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+
+#include "core/errors.h"
+
+namespace sketchlift::quad {
+namespace {
+
+/// A straight curve from a to b sampled with n segments.
+Curve line(const std::string& id, const Vec3& a, const Vec3& b, int n = 10) {
+  Curve c{id, {}};
+  for (int i = 0; i <= n; ++i) c.points.push_back(a + (b - a) * (double(i) / n));
+  return c;
+}
+
+/// The 12 edges of the unit cube, each its own curve.
+CurveNetwork cube(int samples = 10) {
+  CurveNetwork net;
+  int k = 0;
+  for (int a = 0; a < 8; ++a)
+    for (int axis = 0; axis < 3; ++axis) {
+      if (a & (1 << axis)) continue;
+      const int b = a | (1 << axis);
+      auto corner = [](int i) { return Vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1); };
+      net.curves.push_back(line("e" + std::to_string(k++), corner(a), corner(b), samples));
+    }
+  return net;
+}
+
+/// Endpoint of a cycle step (where the walk arrives).
+Vec3 step_end(const CurveNetwork& net, const CurveRef& r) {
+  const auto& p = net.curves[r.curve].points;
+  return r.reversed ? p.front() : p.back();
+}
+Vec3 step_start(const CurveNetwork& net, const CurveRef& r) {
+  const auto& p = net.curves[r.curve].points;
+  return r.reversed ? p.back() : p.front();
+}
+
+/// Every cycle is closed end to end, and every curve is used at most twice (once per side).
+void expect_valid_cycles(const CurveNetwork& net) {
+  std::map<int, int> uses;
+  for (const Cycle& c : net.cycles) {
+    ASSERT_FALSE(c.empty());
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      EXPECT_LT((step_end(net, c[i]) - step_start(net, c[(i + 1) % c.size()])).norm(), 1e-12);
+      ++uses[c[i].curve];
+    }
+  }
+  for (const auto& [curve, n] : uses) EXPECT_LE(n, 2) << net.curves[curve].id;
+}
+
+/// Signed area vector of a cycle (points walked in cycle order).
+Vec3 area_vector(const CurveNetwork& net, const Cycle& c) {
+  Polyline3 loop;
+  for (const CurveRef& r : c) {
+    auto p = net.curves[r.curve].points;
+    if (r.reversed) std::reverse(p.begin(), p.end());
+    loop.insert(loop.end(), p.begin(), p.end() - 1);
+  }
+  Vec3 a = Vec3::Zero();
+  for (std::size_t i = 0; i < loop.size(); ++i) a += 0.5 * loop[i].cross(loop[(i + 1) % loop.size()]);
+  return a;
+}
+
+TEST(FindCycles, CubeWireframeGivesItsSixFacesCounterClockwiseFromOutside) {
+  const auto result = find_cycles(cube(), {}, Deadline::never());
+  const auto& net = result.network;
+  EXPECT_EQ(net.curves.size(), 12u);
+  ASSERT_EQ(net.cycles.size(), 6u);
+  expect_valid_cycles(net);
+  std::set<std::pair<int, int>> faces;  // (axis, side)
+  std::map<int, int> uses;
+  for (const Cycle& c : net.cycles) {
+    EXPECT_EQ(c.size(), 4u);
+    for (const auto& r : c) ++uses[r.curve];
+    const Vec3 a = area_vector(net, c);
+    EXPECT_NEAR(a.norm(), 1.0, 1e-9);  // a unit square
+    int axis = 0;
+    a.cwiseAbs().maxCoeff(&axis);
+    // Outward: the face at coordinate 1 has its area along +axis.
+    const double side = step_start(net, c[0])[axis];
+    EXPECT_GT(a[axis] * (side - 0.5), 0) << "face winds inward";
+    faces.insert({axis, int(side)});
+  }
+  EXPECT_EQ(faces.size(), 6u);
+  for (const auto& [curve, n] : uses) EXPECT_EQ(n, 2);
+  EXPECT_EQ(result.snapped_endpoints, 0);
+  EXPECT_EQ(result.dropped_dangling, 0);
+  // Untouched curves keep their ids.
+  for (int i = 0; i < 12; ++i) EXPECT_EQ(net.curves[i].id, "e" + std::to_string(i));
+}
+
+TEST(FindCycles, CubeWithPerturbedEndsIsSnapped) {
+  auto net = cube();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-1e-3, 1e-3);
+  for (auto& c : net.curves)
+    for (Vec3* p : {&c.points.front(), &c.points.back()}) *p += Vec3(jitter(rng), jitter(rng), jitter(rng));
+  const auto result = find_cycles(net, {}, Deadline::never());
+  ASSERT_EQ(result.network.cycles.size(), 6u);
+  expect_valid_cycles(result.network);
+  EXPECT_EQ(result.snapped_endpoints, 24);
+  for (const Cycle& c : result.network.cycles) EXPECT_EQ(c.size(), 4u);
+}
+
+TEST(FindCycles, SquareWithDanglingTailDropsTheTail) {
+  CurveNetwork net;
+  net.curves = {line("a", {0, 0, 0}, {1, 0, 0}), line("b", {1, 0, 0}, {1, 1, 0}),
+                line("c", {1, 1, 0}, {0, 1, 0}), line("d", {0, 1, 0}, {0, 0, 0}),
+                line("tail", {1, 1, 0}, {2, 1.5, 0})};
+  const auto result = find_cycles(net, {}, Deadline::never());
+  EXPECT_EQ(result.dropped_dangling, 1);
+  ASSERT_EQ(result.network.cycles.size(), 1u);
+  ASSERT_EQ(result.network.curves.size(), 4u);
+  for (const auto& c : result.network.curves) EXPECT_NE(c.id, "tail");
+  const Cycle& cycle = result.network.cycles[0];
+  EXPECT_EQ(cycle.size(), 4u);
+  expect_valid_cycles(result.network);
+  // Flat network: counter-clockwise seen from +z.
+  EXPECT_NEAR(area_vector(result.network, cycle).z(), 1.0, 1e-9);
+}
+
+TEST(FindCycles, TwoSquaresSharingAnEdgeGiveTwoCyclesNotThree) {
+  CurveNetwork net;
+  net.curves = {line("a", {0, 0, 0}, {1, 0, 0}), line("b", {1, 0, 0}, {2, 0, 0}),
+                line("c", {2, 0, 0}, {2, 1, 0}), line("d", {2, 1, 0}, {1, 1, 0}),
+                line("e", {1, 1, 0}, {0, 1, 0}), line("f", {0, 1, 0}, {0, 0, 0}),
+                line("mid", {1, 0, 0}, {1, 1, 0})};
+  const auto result = find_cycles(net, {}, Deadline::never());
+  ASSERT_EQ(result.network.cycles.size(), 2u);
+  expect_valid_cycles(result.network);
+  for (const Cycle& c : result.network.cycles) {
+    EXPECT_EQ(c.size(), 4u);
+    EXPECT_NEAR(area_vector(result.network, c).z(), 1.0, 1e-9);
+    bool has_mid = false;
+    for (const auto& r : c) has_mid |= result.network.curves[r.curve].id == "mid";
+    EXPECT_TRUE(has_mid);
+  }
+}
+
+TEST(FindCycles, FoldedPairOfSquaresDropsTheOuterHexagon) {
+  // Two unit squares hinged at 90 degrees along the z axis.
+  CurveNetwork net;
+  net.curves = {line("hinge", {0, 0, 0}, {0, 0, 1}), line("x0", {0, 0, 0}, {1, 0, 0}),
+                line("x1", {0, 0, 1}, {1, 0, 1}), line("xs", {1, 0, 0}, {1, 0, 1}),
+                line("y0", {0, 0, 0}, {0, 1, 0}), line("y1", {0, 0, 1}, {0, 1, 1}),
+                line("ys", {0, 1, 0}, {0, 1, 1})};
+  const auto result = find_cycles(net, {}, Deadline::never());
+  ASSERT_EQ(result.network.cycles.size(), 2u);
+  for (const Cycle& c : result.network.cycles) EXPECT_EQ(c.size(), 4u);
+}
+
+TEST(FindCycles, TJunctionSplitsTheCurveItLandsOn) {
+  // A rectangle whose middle rung ends on the interior of the top and bottom curves.
+  CurveNetwork net;
+  net.curves = {line("bottom", {0, 0, 0}, {2, 0, 0}, 20), line("right", {2, 0, 0}, {2, 1, 0}),
+                line("top", {2, 1, 0}, {0, 1, 0}, 20), line("left", {0, 1, 0}, {0, 0, 0}),
+                line("rung", {1, 0.002, 0}, {1, 0.999, 0})};
+  const auto result = find_cycles(net, {}, Deadline::never());
+  ASSERT_EQ(result.network.cycles.size(), 2u);
+  expect_valid_cycles(result.network);
+  std::set<std::string> ids;
+  for (const auto& c : result.network.curves) ids.insert(c.id);
+  EXPECT_EQ(ids, (std::set<std::string>{"bottom.1", "bottom.2", "right", "top.1", "top.2", "left",
+                                        "rung"}));
+  EXPECT_EQ(result.snapped_endpoints, 2);
+}
+
+TEST(FindCycles, CrossingClosedLoopsBecomeJunctions) {
+  // Two circles in perpendicular planes crossing at two points: 4 arcs, and on the sphere
+  // they span, 4 lune-shaped faces.
+  CurveNetwork net;
+  Curve a{"a", {}}, b{"b", {}};
+  for (int i = 0; i <= 200; ++i) {
+    const double t = 2 * 3.14159265358979323846 * i / 200;
+    a.points.push_back({std::cos(t), std::sin(t), 0});
+    b.points.push_back({std::cos(t + 0.01), 0, std::sin(t + 0.01)});
+  }
+  a.points.back() = a.points.front();
+  b.points.back() = b.points.front();
+  net.curves = {a, b};
+  const auto result = find_cycles(net, {}, Deadline::never());
+  EXPECT_EQ(result.network.curves.size(), 4u);
+  EXPECT_EQ(result.network.cycles.size(), 4u);
+  expect_valid_cycles(result.network);
+}
+
+TEST(FindCycles, CurvesThatDoNotMeetAreInvalidInputAtCurves) {
+  CurveNetwork net;
+  net.curves = {line("a", {0, 0, 0}, {1, 0, 0}), line("b", {0, 1, 0}, {1, 1, 0})};
+  try {
+    find_cycles(net, {}, Deadline::never());
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    ASSERT_EQ(e.where().size(), 1u);
+    EXPECT_EQ(e.where()[0].pointer, "/curves");
+  }
+}
+
+TEST(FindCycles, SingleClosedCurveIsOneCycle) {
+  Curve c{"ring", {}};
+  for (int i = 0; i <= 50; ++i) {
+    const double t = 2 * 3.14159265358979323846 * i / 50;
+    c.points.push_back({std::cos(t), std::sin(t), 0});
+  }
+  c.points.back() = c.points.front();
+  const auto result = find_cycles({{c}, {}}, {}, Deadline::never());
+  ASSERT_EQ(result.network.cycles.size(), 1u);
+  EXPECT_EQ(result.network.cycles[0].size(), 1u);
+}
+
+TEST(FindCycles, ExpiredDeadlineThrows) {
+  std::atomic<bool> cancel{true};
+  EXPECT_THROW(find_cycles(cube(), {}, Deadline(10, &cancel)), DeadlineExceeded);
+}
+
+}  // namespace
+}  // namespace sketchlift::quad
