@@ -816,8 +816,18 @@ void Reader::render(const pugi::xml_node& n, const Affine& parent, const Style& 
     render_children(n, m, s, inner, depth);
     return;
   }
-  if (name == "g" || name == "a" || name == "switch") {
+  if (name == "g" || name == "a") {
     render_children(n, m, s, vp, depth);
+    return;
+  }
+  if (name == "switch") {
+    // The first child whose conditions hold; we satisfy no extension and no language test.
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
+      if (c.type() != pugi::node_element || c.attribute("requiredExtensions") || c.attribute("systemLanguage"))
+        continue;
+      render(c, m, s, vp, depth + 1);
+      break;
+    }
     return;
   }
   if (name == "use") {

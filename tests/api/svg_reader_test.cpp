@@ -566,6 +566,13 @@ TEST(SvgIgnored, FillOnlyHiddenTextAndDefs) {
             2u);
 }
 
+TEST(SvgIgnored, SwitchRendersOnlyItsFirstUnconditionalChild) {
+  const Drawing d = read(svg("<switch><path systemLanguage=\"fr\" d=\"M0 0 L1 0\"/><g><path d=\"M0 0 L2 0\"/></g>"
+                             "<path d=\"M0 0 L3 0\"/></switch>"));
+  ASSERT_EQ(d.strokes.size(), 1u);
+  expect_points(d.strokes[0], {{0, 0}, {2, 0}});
+}
+
 TEST(SvgUse, InternalReferencesAreInstantiated) {
   const Drawing d = read(svg("<defs><path id=\"p\" d=\"M0 0 L1 0\"/></defs>"
                              "<use href=\"#p\" x=\"10\" y=\"5\"/><use xlink:href=\"#p\" transform=\"scale(2)\"/>"
