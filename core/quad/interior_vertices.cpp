@@ -1,0 +1,182 @@
+// core/quad/interior_vertices.cpp — eq. 3.1 and Coons u-isolines (thesis 3.2.2).
+#include "core/quad/interior_vertices.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sketchlift::quad {
+namespace {
+
+std::vector<double> cumulative(const Polyline3& line) {
+  std::vector<double> arc(line.size(), 0.0);
+  for (size_t k = 1; k < line.size(); ++k) arc[k] = arc[k - 1] + (line[k] - line[k - 1]).norm();
+  return arc;
+}
+
+Vec3 at_arc(const Polyline3& line, const std::vector<double>& arc, double t) {
+  if (line.size() == 1 || !(arc.back() > 0)) return line.front();
+  const double s = std::clamp(t, 0.0, 1.0) * arc.back();
+  size_t k = static_cast<size_t>(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin());
+  k = std::clamp<size_t>(k, 1, line.size() - 1);
+  const double seg = arc[k] - arc[k - 1];
+  const double w = seg > 0 ? (s - arc[k - 1]) / seg : 0.0;
+  return (1 - w) * line[k - 1] + w * line[k];
+}
+
+/// A polyline with its arc table, evaluated by arc-length fraction.
+struct Curve {
+  Polyline3 pts;
+  std::vector<double> arc;
+  explicit Curve(Polyline3 p) : pts(std::move(p)), arc(cumulative(pts)) {}
+  Vec3 operator()(double t) const { return at_arc(pts, arc, t); }
+  double length() const { return arc.back(); }
+};
+
+void append(Polyline3& to, const Polyline3& piece) {
+  for (size_t k = 0; k < piece.size(); ++k)
+    if (!(k == 0 && !to.empty())) to.push_back(piece[k]);
+}
+
+}  // namespace
+
+Vec3 polyline_at(const Polyline3& line, double t) { return at_arc(line, cumulative(line), t); }
+
+std::vector<Vec3> interior_vertex_positions(const PolychordLayout& layout,
+                                            const std::vector<Vec3>& boundary,
+                                            const InteriorVertexOptions& options,
+                                            const Deadline& deadline) {
+  const int n = layout.segments;
+  std::vector<Vec3> x(static_cast<size_t>(layout.vertices), Vec3::Zero());
+  Vec3 centre = Vec3::Zero();
+  double size = 0;
+  for (int k = 0; k < n; ++k) { x[k] = boundary[k]; centre += boundary[k]; }
+  centre /= n;
+  for (int k = 0; k < n; ++k) size = std::max(size, (boundary[k] - centre).norm());
+  for (int v = n; v < layout.vertices; ++v) x[v] = centre;
+  if (layout.vertices == n) return x;
+
+  // Uniform (Tutte) start: every interior vertex at the mean of its edge neighbours.
+  std::vector<std::vector<int>> nbr(static_cast<size_t>(layout.vertices));
+  for (const auto& e : layout.edges) { nbr[e.from].push_back(e.to); nbr[e.to].push_back(e.from); }
+  for (int it = 0; it < 200; ++it) {
+    for (int v = n; v < layout.vertices; ++v) {
+      Vec3 s = Vec3::Zero();
+      for (int u : nbr[v]) s += x[u];
+      if (!nbr[v].empty()) x[v] = s / static_cast<double>(nbr[v].size());
+    }
+  }
+  // Eq. 3.1 fixed point (Gauss-Seidel in vertex order).
+  struct Incidence { int q, k; };
+  std::vector<std::vector<Incidence>> around(static_cast<size_t>(layout.vertices));
+  for (int q = 0; q < static_cast<int>(layout.quads.size()); ++q)
+    for (int k = 0; k < 4; ++k) around[layout.quads[q].corners[k]].push_back({q, k});
+  const double eps = 1e-12 * std::max(size, 1e-300) * std::max(size, 1e-300);
+  for (int it = 0; it < options.max_iterations; ++it) {
+    if (it % 16 == 0) deadline.check("layout");
+    double moved = 0;
+    for (int v = n; v < layout.vertices; ++v) {
+      Vec3 num = Vec3::Zero();
+      double den = 0;
+      for (const auto& [q, k] : around[v]) {
+        const auto& c = layout.quads[q].corners;
+        const Vec3& ea = x[c[(k + 1) % 4]];
+        const Vec3& cc = x[c[(k + 2) % 4]];
+        const Vec3& eb = x[c[(k + 3) % 4]];
+        const double a = (ea - cc).norm() * (cc - eb).norm() + eps;
+        num += (ea + eb - cc) / a;
+        den += 1 / a;
+      }
+      if (!(den > 0)) continue;
+      const Vec3 g = num / den;
+      moved = std::max(moved, (g - x[v]).norm());
+      x[v] = g;
+    }
+    if (moved <= options.tolerance * size) break;
+  }
+  return x;
+}
+
+std::vector<Polyline3> interior_edge_curves(const PolychordLayout& layout,
+                                            const std::vector<Vec3>& vertices,
+                                            const std::vector<Polyline3>& segment_curves,
+                                            int samples) {
+  samples = std::max(samples, 2);
+  const size_t ne = layout.edges.size();
+  // The straight-line network: boundary edges are the input, interior ones straight.
+  std::vector<Polyline3> base(ne);
+  for (size_t e = 0; e < ne; ++e) {
+    const auto& ed = layout.edges[e];
+    if (ed.segment >= 0) {
+      base[e] = segment_curves[static_cast<size_t>(ed.segment)];
+    } else {
+      base[e] = {vertices[ed.from], vertices[ed.to]};
+    }
+  }
+  std::vector<Polyline3> out = base;
+  auto oriented = [&](int e, int from) {
+    Polyline3 p = base[e];
+    if (layout.edges[e].from != from) std::reverse(p.begin(), p.end());
+    return p;
+  };
+  for (const auto& chord : layout.chords) {
+    const int m = static_cast<int>(chord.quads.size());
+    if (m < 2) continue;
+    std::vector<int> left(m + 1), right(m + 1);
+    for (int k = 0; k <= m; ++k) {
+      const auto& ed = layout.edges[chord.edges[k]];
+      left[k] = chord.left_is_from[k] ? ed.from : ed.to;
+      right[k] = chord.left_is_from[k] ? ed.to : ed.from;
+    }
+    // Rails: in quad k, the side joining left[k] -> left[k+1] (and right[k] -> right[k+1]).
+    Polyline3 L, R;
+    std::vector<double> jl{0}, jr{0};
+    for (int k = 0; k < m; ++k) {
+      const auto& q = layout.quads[chord.quads[k]];
+      int sl = -1, sr = -1;
+      for (int s = 0; s < 4; ++s) {
+        const auto& ed = layout.edges[q.sides[s]];
+        if (ed.chord == layout.edges[chord.edges[0]].chord) continue;
+        const bool lhs = (ed.from == left[k] && ed.to == left[k + 1]) || (ed.to == left[k] && ed.from == left[k + 1]);
+        const bool rhs = (ed.from == right[k] && ed.to == right[k + 1]) || (ed.to == right[k] && ed.from == right[k + 1]);
+        if (lhs && sl < 0) sl = q.sides[s];
+        else if (rhs && sr < 0) sr = q.sides[s];
+      }
+      if (sl < 0 || sr < 0) { L.clear(); break; }
+      append(L, oriented(sl, left[k]));
+      append(R, oriented(sr, right[k]));
+      jl.push_back(cumulative(L).back());
+      jr.push_back(cumulative(R).back());
+    }
+    if (L.empty()) continue;
+    const Curve B(oriented(chord.edges[0], left[0])), T(oriented(chord.edges[m], left[m]));
+    const Curve Lc(L), Rc(R);
+    const Vec3 c00 = vertices[left[0]], c01 = vertices[right[0]];
+    const Vec3 c10 = vertices[left[m]], c11 = vertices[right[m]];
+    for (int k = 1; k < m; ++k) {
+      const double uL = Lc.length() > 0 ? jl[k] / Lc.length() : double(k) / m;
+      const double uR = Rc.length() > 0 ? jr[k] / Rc.length() : double(k) / m;
+      Polyline3 curve(static_cast<size_t>(samples));
+      for (int s = 0; s < samples; ++s) {
+        const double v = double(s) / (samples - 1);
+        const double u = (1 - v) * uL + v * uR;
+        curve[s] = (1 - u) * B(v) + u * T(v) + (1 - v) * Lc(u) + v * Rc(u) -
+                   ((1 - u) * (1 - v) * c00 + (1 - u) * v * c01 + u * (1 - v) * c10 + u * v * c11);
+      }
+      curve.front() = vertices[left[k]];
+      curve.back() = vertices[right[k]];
+      const int e = chord.edges[k];
+      if (layout.edges[e].from != left[k]) std::reverse(curve.begin(), curve.end());
+      out[e] = std::move(curve);
+    }
+  }
+  // Interior edges not rebuilt (chords of one quad have none) stay straight, resampled.
+  for (size_t e = 0; e < ne; ++e)
+    if (layout.edges[e].segment < 0 && out[e].size() == 2) {
+      Polyline3 p(static_cast<size_t>(samples));
+      for (int s = 0; s < samples; ++s) p[s] = out[e][0] + (out[e][1] - out[e][0]) * (double(s) / (samples - 1));
+      out[e] = std::move(p);
+    }
+  return out;
+}
+
+}  // namespace sketchlift::quad

@@ -1,0 +1,190 @@
+#include "core/quad/cycle_layout.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <numbers>
+#include <optional>
+
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/quad_quality.h"
+#include "quad_test_shapes.h"
+
+namespace sketchlift::quad {
+namespace {
+
+using test::polygon2;
+using Surface = std::function<Vec3(double, double)>;
+
+double distance_to_loop(const Vec3& p, const Polyline3& loop) {
+  double best = 1e300;
+  for (size_t k = 0; k < loop.size(); ++k) {
+    const Vec3& a = loop[k];
+    const Vec3& b = loop[(k + 1) % loop.size()];
+    const Vec3 d = b - a;
+    const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + t * d - p).norm());
+  }
+  return best;
+}
+
+/// Distance from p to the surface f over the unit square (grid search + local refinement).
+double distance_to_surface(const Vec3& p, const Surface& f) {
+  double bu = 0, bv = 0, best = 1e300;
+  for (int i = 0; i <= 40; ++i)
+    for (int j = 0; j <= 40; ++j) {
+      const double d = (f(i / 40.0, j / 40.0) - p).squaredNorm();
+      if (d < best) { best = d; bu = i / 40.0; bv = j / 40.0; }
+    }
+  double h = 1 / 40.0;
+  for (int it = 0; it < 30; ++it) {
+    bool moved = false;
+    for (auto [du, dv] : std::vector<std::pair<double, double>>{{h, 0}, {-h, 0}, {0, h}, {0, -h}}) {
+      const double u = std::clamp(bu + du, 0.0, 1.0), v = std::clamp(bv + dv, 0.0, 1.0);
+      const double d = (f(u, v) - p).squaredNorm();
+      if (d < best) { best = d; bu = u; bv = v; moved = true; }
+    }
+    if (!moved) h /= 2;
+  }
+  return std::sqrt(best);
+}
+
+struct Expect {
+  int patches = -1;
+  int irregular = -1;
+  int segments = -1;
+};
+
+/// Lays out and meshes `loop`, asserting the invariants every cycle must meet; returns the
+/// layout. `surface`/`bound`: the known surface the loop was cut from and the allowed
+/// distance of every mesh vertex from it.
+CycleLayout check(const Polyline3& loop, const Expect& e, const Surface* surface = nullptr,
+                  double bound = 0) {
+  const CycleLayout l = cycle_layout(loop, {}, {}, Deadline::never());
+  if (e.patches >= 0) EXPECT_EQ(static_cast<int>(l.patches.size()), e.patches);
+  if (e.irregular >= 0) EXPECT_EQ(l.irregular_vertices, e.irregular);
+  if (e.segments >= 0) EXPECT_EQ(l.segments(), e.segments);
+  double size = 0;
+  for (const Vec3& p : loop) size = std::max(size, p.norm());
+  const PolyMesh mesh = mesh_cycle_layout(l, chord_intervals(l, 0.05 * size));
+  const QuadQuality q = quad_quality(mesh);
+  EXPECT_GT(q.min, 0.0) << "inverted or degenerate quad";
+  const MeshCheck mc = check_mesh(mesh);
+  EXPECT_TRUE(mc.oriented_manifold);
+  EXPECT_EQ(mc.boundary_loops, 1);
+  EXPECT_EQ(mc.t_junctions, 0);
+  EXPECT_EQ(mc.coincident_vertices, 0);
+  // Boundary vertices lie on the input loop.
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& f : mesh.faces)
+    for (size_t k = 0; k < f.size(); ++k) {
+      const int a = f[k], b = f[(k + 1) % f.size()];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  int boundary = 0;
+  for (const auto& [edge, count] : uses)
+    if (count == 1) {
+      ++boundary;
+      EXPECT_LT(distance_to_loop(mesh.vertices[edge.first], loop), 1e-9 * size);
+    }
+  EXPECT_GT(boundary, 0);
+  if (surface) {
+    double worst = 0;
+    for (const Vec3& v : mesh.vertices) worst = std::max(worst, distance_to_surface(v, *surface));
+    EXPECT_LT(worst, bound);
+  }
+  return l;
+}
+
+TEST(CycleLayout, SquareIsOnePatch) {
+  const CycleLayout l = check(polygon2({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), {1, 0, 4});
+  EXPECT_EQ(l.pairs, (std::vector<std::array<int, 2>>{{0, 2}, {1, 3}}));
+}
+
+TEST(CycleLayout, TriangleIsThreePatchesAroundOneVertex) {
+  check(test::regular_polygon(3), {3, 1, 6});
+}
+
+TEST(CycleLayout, PentagonIsFivePatchesAroundOneVertex) {
+  check(test::regular_polygon(5), {5, 1, 10});
+}
+
+TEST(CycleLayout, RectangularHexagonIsTwoRegularPatches) {
+  check(polygon2({{0, 0}, {3, 0}, {3.4, 0.5}, {3, 1}, {0, 1}, {-0.4, 0.5}}), {2, 0, 6});
+}
+
+TEST(CycleLayout, LShapeIsThreePatches) {
+  check(polygon2({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}), {3, 0, 8});
+}
+
+TEST(CycleLayout, CircleIsOnePatch) { check(test::circle(160), {1, 0, 4}); }
+
+TEST(CycleLayout, BilinearPatchBoundaryReproducesTheSurface) {
+  const Surface f = [](double u, double v) {
+    const Vec3 a(0, 0, 0), b(2, 0, 0.5), c(2.2, 1.5, 0), d(0, 1.2, 0.8);
+    return Vec3((1 - u) * (1 - v) * a + u * (1 - v) * b + u * v * c + (1 - u) * v * d);
+  };
+  check(test::mapped_square(f), {1, 0, 4}, &f, 1e-5);  // Coons reproduces it (search error)
+}
+
+TEST(CycleLayout, SaddleBoundaryStaysNearTheSaddle) {
+  const Surface f = [](double u, double v) { return Vec3(u, v, (u - 0.5) * (v - 0.5)); };
+  check(test::mapped_square(f), {1, 0, 4}, &f, 1e-5);  // a saddle is bilinear
+}
+
+TEST(CycleLayout, CylinderPieceStaysNearTheCylinder) {
+  const Surface f = [](double u, double v) {
+    const double a = (u - 0.5) * 2.0;
+    return Vec3(std::sin(a), 1.5 * v, std::cos(a));
+  };
+  check(test::mapped_square(f), {1, 0, 4}, &f, 2e-3);  // measured 1.25e-3
+}
+
+TEST(CycleLayout, SpherePieceStaysNearTheSphere) {
+  const Surface f = [](double u, double v) {
+    const double th = (u - 0.5) * 1.2, ph = (v - 0.5) * 1.2;
+    return Vec3(std::sin(th) * std::cos(ph), std::sin(ph), std::cos(th) * std::cos(ph));
+  };
+  check(test::mapped_square(f), {1, 0, 4}, &f, 0.04);  // measured 0.031 (radius 1)
+}
+
+TEST(CycleLayout, TorusPieceStaysNearTheTorus) {
+  const Surface f = [](double u, double v) {
+    const double a = (u - 0.5) * 1.5, b = (v - 0.5) * 1.5;
+    const double R = 2, r = 0.7;
+    return Vec3((R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b));
+  };
+  check(test::mapped_square(f), {1, 0, 4}, &f, 0.06);  // measured 0.052
+}
+
+TEST(CycleLayout, TrianglePieceOfABicubicStaysNearIt) {
+  const Surface f = [](double u, double v) {
+    return Vec3(2 * u, 2 * v, 0.3 * u * u * u - 0.4 * v * v * u + 0.2 * v * v * v);
+  };
+  // Eq. 3.1 places the centre by parallelogram completion, off the cubic: measured 0.098
+  // over a diameter of 2.9.
+  check(test::mapped_polygon({{0, 0}, {1, 0}, {0, 1}}, f, 0.02), {3, 1, 6}, &f, 0.12);
+}
+
+TEST(CycleLayout, PentagonOnASaddleStaysNearIt) {
+  const Surface f = [](double u, double v) { return Vec3(u, v, 0.6 * (u - 0.5) * (v - 0.5)); };
+  std::vector<std::array<double, 2>> uv;
+  for (int k = 0; k < 5; ++k) {
+    const double a = 2 * std::numbers::pi * k / 5 - std::numbers::pi / 2 + std::numbers::pi / 5;
+    uv.push_back({0.5 + 0.45 * std::cos(a), 0.5 + 0.45 * std::sin(a)});
+  }
+  check(test::mapped_polygon(uv, f, 0.02), {5, 1, 10}, &f, 0.01);
+}
+
+TEST(CycleLayout, IsDeterministic) {
+  const Polyline3 loop = test::regular_polygon(5);
+  const CycleLayout a = cycle_layout(loop, {}, {}, Deadline::never());
+  const CycleLayout b = cycle_layout(loop, {}, {}, Deadline::never());
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  for (size_t k = 0; k < a.vertices.size(); ++k) EXPECT_EQ(a.vertices[k], b.vertices[k]);
+}
+
+}  // namespace
+}  // namespace sketchlift::quad
