@@ -4,22 +4,34 @@
 #include <string_view>
 
 #include "core/deadline.h"
+#include "core/quad/corners.h"
 #include "core/quad/curve_network.h"
 #include "core/quad/quadrangulation.h"
 
 namespace sketchlift::quad {
 
 struct QuadrangulateOptions {
-  /// Target quad edge length; <= 0 means 1/50 of the network's bounding-box diagonal (API.md).
+  /// Target quad edge length; <= 0 (or not finite) means 1/50 of the network's
+  /// bounding-box diagonal (API.md).
   double edge_length = 0;
   /// Called once per stage ("cycles", "segmentation", "layout", "meshing") with its wall time.
   std::function<void(std::string_view stage, double seconds)> on_stage;
+  /// Corner detection on each cycle's boundary (thesis 3.2.1, initial segmentation).
+  CornerOptions corners;
+  /// Consecutive curves of a cycle must meet within this fraction of the bounding-box
+  /// diagonal (a gap is InvalidInput at "/cycles/<i>/<k>"). Curve ends closer than this are
+  /// one mesh vertex. Ours; docs/design/quad_four_sided.md.
+  double join_tolerance = 1e-6;
+  /// More quads than this is InvalidInput at "/options/edge_length" (before meshing).
+  double max_quads = 4e6;
 };
 
 /// Quadrangulates every cycle of `network` (cycles are found first when the list is empty)
 /// and welds the patches into one mesh: a vertex on a shared curve appears once.
-/// Thesis chapter 3. Throws InvalidInput (pointer into the request) for unusable geometry,
-/// Unsolvable for a cycle the method cannot surface, DeadlineExceeded when time runs out.
+/// Thesis chapter 3. Supported here: cycles with exactly four corners (one discrete Coons
+/// patch each, interval counts assigned network-wide, section 3.3); any other cycle is
+/// Unsolvable at "/cycles/<i>". Throws InvalidInput (pointer into the request) for unusable
+/// geometry, DeadlineExceeded when time runs out. Deterministic.
 Quadrangulation quadrangulate(const CurveNetwork& network, const QuadrangulateOptions& options,
                               const Deadline& deadline);
 

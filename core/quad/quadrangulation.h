@@ -34,6 +34,11 @@ struct Quadrangulation {
   int irregular_vertices = 0;
   int t_junctions = 0;
   bool watertight = false;
+  /// Smallest scaled Jacobian over all quad corners (1 = all rectangles, <= 0 = folded).
+  double min_scaled_jacobian = 1;
+  /// The network the cycles refer to: the input, or the one find_cycles() built (snapped,
+  /// split curves) when the request named no cycles. CycleReport::curves index into it.
+  CurveNetwork network;
 };
 
 }  // namespace sketchlift::quad

@@ -1,0 +1,44 @@
+#include "core/mesh/quad_quality.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <limits>
+
+namespace sketchlift {
+
+std::array<double, 4> scaled_jacobians(const Vec3& p0, const Vec3& p1, const Vec3& p2,
+                                       const Vec3& p3) {
+  const std::array<const Vec3*, 4> p{&p0, &p1, &p2, &p3};
+  const Vec3 normal = (p2 - p0).cross(p3 - p1);
+  const double nn = normal.norm();
+  std::array<double, 4> out{};
+  for (int k = 0; k < 4; ++k) {
+    const Vec3 a = *p[static_cast<size_t>((k + 1) % 4)] - *p[static_cast<size_t>(k)];
+    const Vec3 b = *p[static_cast<size_t>((k + 3) % 4)] - *p[static_cast<size_t>(k)];
+    const double den = a.norm() * b.norm() * nn;
+    out[static_cast<size_t>(k)] = den > 0 ? a.cross(b).dot(normal) / den : 0.0;
+  }
+  return out;
+}
+
+QuadQuality quad_quality(const PolyMesh& mesh) {
+  QuadQuality q;
+  q.face_min.assign(mesh.faces.size(), std::numeric_limits<double>::quiet_NaN());
+  double total = 0;
+  for (size_t f = 0; f < mesh.faces.size(); ++f) {
+    const auto& face = mesh.faces[f];
+    if (face.size() != 4) continue;
+    const auto& v = mesh.vertices;
+    const auto sj = scaled_jacobians(v[static_cast<size_t>(face[0])], v[static_cast<size_t>(face[1])],
+                                     v[static_cast<size_t>(face[2])], v[static_cast<size_t>(face[3])]);
+    const double m = *std::min_element(sj.begin(), sj.end());
+    q.face_min[f] = m;
+    q.min = q.quads == 0 ? m : std::min(q.min, m);
+    total += m;
+    ++q.quads;
+  }
+  if (q.quads > 0) q.mean = total / q.quads;
+  return q;
+}
+
+}  // namespace sketchlift

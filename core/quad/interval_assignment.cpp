@@ -1,0 +1,117 @@
+#include "core/quad/interval_assignment.h"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+namespace sketchlift::quad {
+namespace {
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[static_cast<size_t>(x)] != x) {
+      parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+      x = parent[static_cast<size_t>(x)];
+    }
+    return x;
+  }
+  void unite(int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);  // smallest id is the root
+  }
+};
+
+}  // namespace
+
+IntervalAssignment assign_intervals(const std::vector<int>& minimum,
+                                    const std::vector<double>& length,
+                                    const std::vector<SumConstraint>& constraints,
+                                    const IntervalOptions& options, const Deadline& deadline) {
+  const size_t n = minimum.size();
+  if (length.size() != n) throw std::invalid_argument("assign_intervals: length size mismatch");
+  for (const SumConstraint& c : constraints) {
+    for (const auto& side : c.sides) {
+      for (int s : side) {
+        if (s < 0 || static_cast<size_t>(s) >= n) {
+          throw std::invalid_argument("assign_intervals: span index out of range");
+        }
+      }
+    }
+  }
+  // (1) Single span = single span: the same class.
+  UnionFind uf(n);
+  for (const SumConstraint& c : constraints) {
+    if (c.sides[0].size() == 1 && c.sides[1].size() == 1) uf.unite(c.sides[0][0], c.sides[1][0]);
+  }
+  std::vector<int> cls_count(n, 0);
+  std::vector<double> cls_length(n, 0.0);
+  long long budget_base = 0;
+  for (size_t s = 0; s < n; ++s) {
+    const size_t r = static_cast<size_t>(uf.find(static_cast<int>(s)));
+    cls_count[r] = std::max({cls_count[r], minimum[s], 1});
+    cls_length[r] = std::max(cls_length[r], length[s]);
+    budget_base += std::max(minimum[s], 1);
+  }
+  // Constraints over classes, as class -> multiplicity on each side.
+  struct ClassConstraint {
+    std::array<std::map<int, int>, 2> mult;
+  };
+  std::vector<ClassConstraint> cc(constraints.size());
+  for (size_t k = 0; k < constraints.size(); ++k) {
+    for (int side = 0; side < 2; ++side) {
+      for (int s : constraints[k].sides[static_cast<size_t>(side)]) ++cc[k].mult[static_cast<size_t>(side)][uf.find(s)];
+    }
+  }
+  auto sum = [&](const std::map<int, int>& m) {
+    long long total = 0;
+    for (const auto& [c, k] : m) total += static_cast<long long>(k) * cls_count[static_cast<size_t>(c)];
+    return total;
+  };
+
+  // (2) Greedy raises, in constraint order, until a fixpoint or the budget is spent.
+  long long budget = static_cast<long long>(options.max_growth * static_cast<double>(budget_base)) + 64;
+  bool changed = true;
+  while (changed && budget > 0) {
+    deadline.check("layout");
+    changed = false;
+    for (size_t k = 0; k < cc.size() && budget > 0; ++k) {
+      for (;;) {
+        const long long a = sum(cc[k].mult[0]), b = sum(cc[k].mult[1]);
+        if (a == b) break;
+        const size_t lo = a < b ? 0 : 1;
+        const auto& small = cc[k].mult[lo];
+        const auto& big = cc[k].mult[1 - lo];
+        int best = -1;
+        double best_ratio = -1;
+        for (const auto& [c, m] : small) {
+          const auto it = big.find(c);
+          const int gain = m - (it == big.end() ? 0 : it->second);
+          if (gain <= 0) continue;
+          const double ratio = cls_length[static_cast<size_t>(c)] / cls_count[static_cast<size_t>(c)];
+          if (ratio > best_ratio) {  // map order: ties go to the lowest class id
+            best_ratio = ratio;
+            best = c;
+          }
+        }
+        if (best < 0 || budget <= 0) break;
+        ++cls_count[static_cast<size_t>(best)];
+        --budget;
+        changed = true;
+      }
+    }
+  }
+
+  IntervalAssignment out;
+  out.count.resize(n);
+  for (size_t s = 0; s < n; ++s) out.count[s] = cls_count[static_cast<size_t>(uf.find(static_cast<int>(s)))];
+  for (size_t k = 0; k < cc.size(); ++k) {
+    if (sum(cc[k].mult[0]) != sum(cc[k].mult[1])) out.violated.push_back(static_cast<int>(k));
+  }
+  return out;
+}
+
+}  // namespace sketchlift::quad

@@ -1,0 +1,505 @@
+#include "core/quad/quadrangulate.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <utility>
+
+#include "core/errors.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/quad_quality.h"
+#include "core/quad/coons_patch.h"
+#include "core/quad/corners.h"
+#include "core/quad/cycle_boundary.h"
+#include "core/quad/interval_assignment.h"
+
+namespace sketchlift::quad {
+namespace {
+
+// The pipeline (docs/design/quad_four_sided.md):
+//   cycles       validate curves, walk each cycle into a CycleBoundary
+//   segmentation corners per cycle; a layouter turns each cycle into four-sided patches
+//                whose sides are chains of spans (pieces of curves between breakpoints)
+//   layout       one interval count per span, equal on opposite sides of every patch
+//   meshing      sample every span once (so shared curves weld), one Coons grid per patch
+// A layouter for general cycles plugs in at `layout_cycle`: it may add interior spans
+// (polylines between new nodes) to the SpanGraph and return several patches per cycle.
+
+using Clock = std::chrono::steady_clock;
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[static_cast<size_t>(x)] != x) {
+      parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+      x = parent[static_cast<size_t>(x)];
+    }
+    return x;
+  }
+  void unite(int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+  }
+};
+
+/// A polyline between two nodes; the unit that gets one interval count and one sampling.
+struct Span {
+  Polyline3 points;         ///< from node[0] to node[1]
+  std::array<int, 2> node;  ///< node ids (mesh vertex ids of its ends)
+  double length = 0;
+  int curve = -1;           ///< input curve it lies on (-1: an interior curve of a layout)
+  int first_point = -1;     ///< index of points[0] in that curve
+};
+
+struct SpanUse {
+  int span = -1;
+  bool reversed = false;
+};
+
+/// One four-sided patch of a cycle's layout: side k runs from corner k to corner k+1.
+struct PatchLayout {
+  int cycle = -1;
+  std::array<std::vector<SpanUse>, 4> sides;
+};
+
+/// Nodes (shared vertices) and spans of the whole network.
+struct SpanGraph {
+  std::vector<Vec3> nodes;
+  std::vector<Span> spans;
+};
+
+double polyline_length(const Polyline3& p) {
+  double s = 0;
+  for (size_t k = 1; k < p.size(); ++k) s += (p[k] - p[k - 1]).norm();
+  return s;
+}
+
+/// `n` intervals of equal arc length along `p`: n + 1 points from p.front() to p.back().
+Polyline3 resample(const Polyline3& p, int n) {
+  Polyline3 out;
+  out.reserve(static_cast<size_t>(n) + 1);
+  out.push_back(p.front());
+  const double len = polyline_length(p);
+  size_t seg = 0;
+  double seg_start = 0;
+  for (int k = 1; k < n; ++k) {
+    const double s = len * k / n;
+    while (seg + 2 < p.size() && seg_start + (p[seg + 1] - p[seg]).norm() < s) {
+      seg_start += (p[seg + 1] - p[seg]).norm();
+      ++seg;
+    }
+    const double l = (p[seg + 1] - p[seg]).norm();
+    const double t = l > 0 ? std::clamp((s - seg_start) / l, 0.0, 1.0) : 0.0;
+    out.push_back((1 - t) * p[seg] + t * p[seg + 1]);
+  }
+  out.push_back(p.back());
+  return out;
+}
+
+/// The cycle-finding hook: the network with its cycles found (quad/find_cycles.h).
+CurveNetwork find_network_cycles(const CurveNetwork& network, const Deadline& deadline) {
+  (void)network;
+  (void)deadline;
+  throw InvalidInput("/cycles", "no cycles given, and finding cycles is not available in this build");
+}
+
+std::string cycle_where(int c) { return "/cycles/" + std::to_string(c); }
+
+struct StageTimer {
+  const QuadrangulateOptions& options;
+  Clock::time_point start = Clock::now();
+  void done(std::string_view stage) {
+    const auto now = Clock::now();
+    if (options.on_stage) options.on_stage(stage, std::chrono::duration<double>(now - start).count());
+    start = now;
+  }
+};
+
+}  // namespace
+
+Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOptions& options,
+                              const Deadline& deadline) {
+  StageTimer timer{options};
+  Quadrangulation result;
+
+  // ---- cycles ---------------------------------------------------------------------------
+  const double input_diagonal = validate_curves(input);
+  if (input.cycles.empty()) {
+    result.network = find_network_cycles(input, deadline);
+  } else {
+    result.network = input;
+  }
+  const CurveNetwork& net = result.network;
+  const double diagonal = input.cycles.empty() ? validate_curves(net) : input_diagonal;
+  const double h = (options.edge_length > 0 && std::isfinite(options.edge_length))
+                       ? options.edge_length
+                       : diagonal / 50.0;
+  const double join_tol = options.join_tolerance * diagonal;
+  const int n_cycles = static_cast<int>(net.cycles.size());
+  if (n_cycles == 0) throw InvalidInput("/cycles", "the network has no cycles to surface");
+  std::vector<CycleBoundary> boundary;
+  boundary.reserve(static_cast<size_t>(n_cycles));
+  for (int c = 0; c < n_cycles; ++c) {
+    deadline.check("cycles");
+    boundary.push_back(cycle_boundary(net, c, CycleBoundaryOptions{join_tol}));
+  }
+  timer.done("cycles");
+
+  // ---- segmentation: corners, then breakpoints per curve ----------------------------------
+  std::vector<std::vector<int>> corner_samples(static_cast<size_t>(n_cycles));
+  std::vector<ProblemLocation> unsupported;
+  for (int c = 0; c < n_cycles; ++c) {
+    deadline.check("segmentation");
+    const CycleBoundary& b = boundary[static_cast<size_t>(c)];
+    const Corners corners = find_corners(b.points, b.step_start, options.corners);
+    if (corners.samples.size() != 4) {
+      std::ostringstream msg;
+      msg << "cycle " << c << " has " << corners.samples.size()
+          << " corners; only four-sided cycles (exactly 4 corners) are supported here";
+      unsupported.push_back({cycle_where(c), msg.str()});
+    }
+    corner_samples[static_cast<size_t>(c)] = corners.samples;
+  }
+  if (!unsupported.empty()) {
+    const std::string detail =
+        unsupported.size() == 1 ? unsupported.front().message
+                                : std::to_string(unsupported.size()) +
+                                      " cycles are not four-sided; only four-sided cycles are "
+                                      "supported here (first: " + unsupported.front().message + ")";
+    throw Unsolvable(detail, unsupported);
+  }
+
+  // Breakpoints: both ends of every used curve plus every corner of every cycle using it.
+  const size_t n_curves = net.curves.size();
+  std::vector<std::vector<int>> breaks(n_curves);
+  for (int c = 0; c < n_cycles; ++c) {
+    const CycleBoundary& b = boundary[static_cast<size_t>(c)];
+    for (const CurveRef& r : net.cycles[static_cast<size_t>(c)]) {
+      auto& br = breaks[static_cast<size_t>(r.curve)];
+      br.push_back(0);
+      br.push_back(static_cast<int>(net.curves[static_cast<size_t>(r.curve)].points.size()) - 1);
+    }
+    for (int k : corner_samples[static_cast<size_t>(c)]) {
+      breaks[static_cast<size_t>(b.curve[static_cast<size_t>(k)])].push_back(b.curve_point[static_cast<size_t>(k)]);
+    }
+  }
+  for (auto& br : breaks) {
+    std::sort(br.begin(), br.end());
+    br.erase(std::unique(br.begin(), br.end()), br.end());
+  }
+  auto is_break = [&](int curve, int point) {
+    const auto& br = breaks[static_cast<size_t>(curve)];
+    return std::binary_search(br.begin(), br.end(), point);
+  };
+
+  // Nodes: one per breakpoint key; curve ends that meet (cycle joins, or within the join
+  // tolerance) are one node whose position is that of its smallest key.
+  SpanGraph graph;
+  std::vector<std::pair<int, int>> keys;
+  for (size_t cv = 0; cv < n_curves; ++cv) {
+    for (int p : breaks[cv]) keys.emplace_back(static_cast<int>(cv), p);
+  }
+  std::map<std::pair<int, int>, int> key_index;
+  for (size_t k = 0; k < keys.size(); ++k) key_index[keys[k]] = static_cast<int>(k);
+  UnionFind uf(keys.size());
+  {
+    auto end_key = [&](const CurveRef& r, bool at_end) {
+      const int last = static_cast<int>(net.curves[static_cast<size_t>(r.curve)].points.size()) - 1;
+      return std::make_pair(r.curve, (at_end != r.reversed) ? last : 0);
+    };
+    for (const Cycle& cyc : net.cycles) {
+      for (size_t s = 0; s < cyc.size(); ++s) {
+        uf.unite(key_index.at(end_key(cyc[s], true)), key_index.at(end_key(cyc[(s + 1) % cyc.size()], false)));
+      }
+    }
+    // Curve ends within the tolerance of each other (sweep along x; deterministic).
+    std::vector<int> ends;
+    for (size_t k = 0; k < keys.size(); ++k) {
+      const int last = static_cast<int>(net.curves[static_cast<size_t>(keys[k].first)].points.size()) - 1;
+      if (keys[k].second == 0 || keys[k].second == last) ends.push_back(static_cast<int>(k));
+    }
+    auto pos = [&](int k) -> const Vec3& {
+      return net.curves[static_cast<size_t>(keys[static_cast<size_t>(k)].first)]
+          .points[static_cast<size_t>(keys[static_cast<size_t>(k)].second)];
+    };
+    std::sort(ends.begin(), ends.end(), [&](int a, int b) {
+      return pos(a).x() != pos(b).x() ? pos(a).x() < pos(b).x() : a < b;
+    });
+    for (size_t a = 0; a < ends.size(); ++a) {
+      for (size_t b = a + 1; b < ends.size() && pos(ends[b]).x() - pos(ends[a]).x() <= join_tol; ++b) {
+        if ((pos(ends[b]) - pos(ends[a])).norm() <= join_tol) uf.unite(ends[a], ends[b]);
+      }
+    }
+    std::vector<int> root_node(keys.size(), -1);
+    std::vector<int> key_node(keys.size());
+    for (size_t k = 0; k < keys.size(); ++k) {
+      const size_t r = static_cast<size_t>(uf.find(static_cast<int>(k)));
+      if (root_node[r] < 0) {
+        root_node[r] = static_cast<int>(graph.nodes.size());
+        graph.nodes.push_back(pos(static_cast<int>(r)));
+      }
+      key_node[k] = root_node[r];
+    }
+    // Spans: consecutive breakpoints of each curve.
+    std::map<std::pair<int, int>, int> span_at;  // (curve, first point) -> span
+    for (size_t cv = 0; cv < n_curves; ++cv) {
+      const auto& br = breaks[cv];
+      for (size_t t = 0; t + 1 < br.size(); ++t) {
+        Span sp;
+        sp.curve = static_cast<int>(cv);
+        sp.first_point = br[t];
+        const Polyline3& pts = net.curves[cv].points;
+        sp.points.assign(pts.begin() + br[t], pts.begin() + br[t + 1] + 1);
+        sp.length = polyline_length(sp.points);
+        sp.node = {key_node[static_cast<size_t>(key_index.at({static_cast<int>(cv), br[t]}))],
+                   key_node[static_cast<size_t>(key_index.at({static_cast<int>(cv), br[t + 1]}))]};
+        if (!(sp.length > 0)) {
+          throw InvalidInput("/curves/" + std::to_string(cv) + "/points/" + std::to_string(br[t]),
+                             "zero-length piece of curve between a corner and its neighbour");
+        }
+        span_at[{static_cast<int>(cv), br[t]}] = static_cast<int>(graph.spans.size());
+        graph.spans.push_back(std::move(sp));
+      }
+    }
+
+    // ---- the four-sided layouter: one patch per cycle, sides from corner to corner --------
+    std::vector<PatchLayout> patches;
+    for (int c = 0; c < n_cycles; ++c) {
+      const CycleBoundary& b = boundary[static_cast<size_t>(c)];
+      const auto& corners = corner_samples[static_cast<size_t>(c)];
+      const int m = static_cast<int>(b.points.size());
+      const int steps = static_cast<int>(b.step_start.size());
+      PatchLayout patch;
+      patch.cycle = c;
+      for (int side = 0; side < 4; ++side) {
+        const int from = corners[static_cast<size_t>(side)];
+        const int to = corners[static_cast<size_t>((side + 1) % 4)];
+        int p = from;
+        do {
+          const int step = b.step[static_cast<size_t>(p)];
+          const int next_start = b.step_start[static_cast<size_t>((step + 1) % steps)];
+          int q = (p + 1) % m;
+          while (q != next_start && !is_break(b.curve[static_cast<size_t>(q)], b.curve_point[static_cast<size_t>(q)])) {
+            q = (q + 1) % m;
+          }
+          const int curve = b.curve[static_cast<size_t>(p)];
+          const CurveRef& ref = net.cycles[static_cast<size_t>(c)][static_cast<size_t>(step)];
+          const int last = static_cast<int>(net.curves[static_cast<size_t>(curve)].points.size()) - 1;
+          const int a = b.curve_point[static_cast<size_t>(p)];
+          const int e = q == next_start ? (ref.reversed ? 0 : last) : b.curve_point[static_cast<size_t>(q)];
+          const int span = span_at.at({curve, std::min(a, e)});
+          patch.sides[static_cast<size_t>(side)].push_back({span, a > e});
+          p = q;
+        } while (p != to);
+      }
+      patches.push_back(std::move(patch));
+    }
+    timer.done("segmentation");
+
+    // ---- layout: interval counts ----------------------------------------------------------
+    std::vector<int> minimum(graph.spans.size());
+    std::vector<double> lengths(graph.spans.size());
+    for (size_t s = 0; s < graph.spans.size(); ++s) {
+      const double want = std::max(1.0, std::round(graph.spans[s].length / h));
+      if (want > options.max_quads) {
+        throw InvalidInput("/options/edge_length", "edge_length is too small for this network");
+      }
+      minimum[s] = static_cast<int>(want);
+      lengths[s] = graph.spans[s].length;
+    }
+    auto side_sum = [](const std::vector<SpanUse>& side, const std::vector<int>& count) {
+      double n = 0;
+      for (const SpanUse& u : side) n += count[static_cast<size_t>(u.span)];
+      return n;
+    };
+    {
+      double estimate = 0;
+      for (const PatchLayout& p : patches) {
+        estimate += std::max(side_sum(p.sides[0], minimum), side_sum(p.sides[2], minimum)) *
+                    std::max(side_sum(p.sides[1], minimum), side_sum(p.sides[3], minimum));
+      }
+      if (estimate > options.max_quads) {
+        std::ostringstream msg;
+        msg << "edge_length " << h << " would make about " << estimate << " quads (limit "
+            << options.max_quads << ")";
+        throw InvalidInput("/options/edge_length", msg.str());
+      }
+    }
+    std::vector<SumConstraint> constraints;
+    for (const PatchLayout& p : patches) {
+      for (int pair = 0; pair < 2; ++pair) {
+        SumConstraint sc;
+        for (int k = 0; k < 2; ++k) {
+          for (const SpanUse& u : p.sides[static_cast<size_t>(pair + 2 * k)]) sc.sides[static_cast<size_t>(k)].push_back(u.span);
+        }
+        constraints.push_back(std::move(sc));
+      }
+    }
+    const IntervalAssignment counts = assign_intervals(minimum, lengths, constraints, IntervalOptions{}, deadline);
+    {
+      double total = 0;
+      for (const PatchLayout& p : patches) {
+        total += std::max(side_sum(p.sides[0], counts.count), side_sum(p.sides[2], counts.count)) *
+                 std::max(side_sum(p.sides[1], counts.count), side_sum(p.sides[3], counts.count));
+      }
+      if (total > options.max_quads) {
+        throw InvalidInput("/options/edge_length", "edge_length is too small for this network");
+      }
+    }
+    timer.done("layout");
+
+    // ---- meshing ---------------------------------------------------------------------------
+    PolyMesh& mesh = result.mesh;
+    mesh.vertices = graph.nodes;
+    // Every span sampled once: vertex ids and arc-length fractions from node[0] to node[1].
+    std::vector<std::vector<int>> span_ids(graph.spans.size());
+    std::vector<std::vector<double>> span_t(graph.spans.size());
+    for (size_t s = 0; s < graph.spans.size(); ++s) {
+      deadline.check("meshing");
+      const Span& sp = graph.spans[s];
+      const int n = counts.count[s];
+      const Polyline3 pts = resample(sp.points, n);
+      span_ids[s].push_back(sp.node[0]);
+      span_t[s].push_back(0.0);
+      for (int k = 1; k < n; ++k) {
+        span_ids[s].push_back(static_cast<int>(mesh.vertices.size()));
+        mesh.vertices.push_back(pts[static_cast<size_t>(k)]);
+        span_t[s].push_back(static_cast<double>(k) / n);
+      }
+      span_ids[s].push_back(sp.node[1]);
+      span_t[s].push_back(1.0);
+    }
+    std::vector<char> violated(constraints.size(), 0);
+    for (int k : counts.violated) violated[static_cast<size_t>(k)] = 1;
+
+    for (size_t pi = 0; pi < patches.size(); ++pi) {
+      deadline.check("meshing");
+      const PatchLayout& patch = patches[pi];
+      std::array<std::vector<int>, 4> ids;
+      std::array<std::vector<double>, 4> par;
+      std::array<Polyline3, 4> full;  // the side at input resolution (for resampling)
+      for (size_t side = 0; side < 4; ++side) {
+        double offset = 0;
+        const double side_len = [&] {
+          double l = 0;
+          for (const SpanUse& u : patch.sides[side]) l += graph.spans[static_cast<size_t>(u.span)].length;
+          return l;
+        }();
+        for (const SpanUse& u : patch.sides[side]) {
+          const size_t s = static_cast<size_t>(u.span);
+          const Span& sp = graph.spans[s];
+          const size_t n = span_ids[s].size();
+          for (size_t k = ids[side].empty() ? 0 : 1; k < n; ++k) {
+            const size_t kk = u.reversed ? n - 1 - k : k;
+            ids[side].push_back(span_ids[s][kk]);
+            const double t = u.reversed ? 1.0 - span_t[s][kk] : span_t[s][kk];
+            par[side].push_back((offset + t * sp.length) / side_len);
+          }
+          for (size_t k = full[side].empty() ? 0 : 1; k < sp.points.size(); ++k) {
+            full[side].push_back(u.reversed ? sp.points[sp.points.size() - 1 - k] : sp.points[k]);
+          }
+          offset += sp.length;
+        }
+        par[side].back() = 1.0;
+      }
+      // A pair of opposite sides the assignment could not equalise: resample the coarser
+      // side on its own with the finer count (its vertices are then not shared: T-junctions).
+      for (size_t pair = 0; pair < 2; ++pair) {
+        if (!violated[2 * pi + pair]) continue;
+        const size_t a = pair, b = pair + 2;
+        const size_t coarse = ids[a].size() < ids[b].size() ? a : b;
+        const int n = static_cast<int>(std::max(ids[a].size(), ids[b].size())) - 1;
+        const Polyline3 pts = resample(full[coarse], n);
+        const int first = ids[coarse].front(), last = ids[coarse].back();
+        ids[coarse].assign(1, first);
+        par[coarse].assign(1, 0.0);
+        for (int k = 1; k < n; ++k) {
+          ids[coarse].push_back(static_cast<int>(mesh.vertices.size()));
+          mesh.vertices.push_back(pts[static_cast<size_t>(k)]);
+          par[coarse].push_back(static_cast<double>(k) / n);
+        }
+        ids[coarse].push_back(last);
+        par[coarse].push_back(1.0);
+      }
+      CoonsBoundary cb;
+      for (size_t side = 0; side < 4; ++side) {
+        for (int v : ids[side]) cb.sides[side].push_back(mesh.vertices[static_cast<size_t>(v)]);
+        cb.params[side] = par[side];
+      }
+      const CoonsGrid grid = coons_patch(cb);
+      const int nu = grid.nu, nv = grid.nv;
+      std::vector<int> gid(static_cast<size_t>((nu + 1) * (nv + 1)), -1);
+      auto g = [&](int i, int j) -> int& { return gid[static_cast<size_t>(j * (nu + 1) + i)]; };
+      for (int i = 0; i <= nu; ++i) {
+        g(i, 0) = ids[0][static_cast<size_t>(i)];
+        g(i, nv) = ids[2][static_cast<size_t>(nu - i)];
+      }
+      for (int j = 0; j <= nv; ++j) {
+        g(nu, j) = ids[1][static_cast<size_t>(j)];
+        g(0, j) = ids[3][static_cast<size_t>(nv - j)];
+      }
+      for (int j = 1; j < nv; ++j) {
+        for (int i = 1; i < nu; ++i) {
+          g(i, j) = static_cast<int>(mesh.vertices.size());
+          mesh.vertices.push_back(grid.at(i, j));
+        }
+      }
+      for (int j = 0; j < nv; ++j) {
+        for (int i = 0; i < nu; ++i) mesh.faces.push_back({g(i, j), g(i + 1, j), g(i + 1, j + 1), g(i, j + 1)});
+      }
+      Patch out;
+      out.cycle = patch.cycle;
+      out.corners = {g(0, 0), g(nu, 0), g(nu, nv), g(0, nv)};
+      out.grid = {nu, nv};
+      result.patches.push_back(out);
+    }
+
+    // Drop vertices no face uses (span samples replaced by a resampled side), keeping order.
+    if (!counts.violated.empty()) {
+      std::vector<int> remap(mesh.vertices.size(), -1);
+      for (const auto& f : mesh.faces) {
+        for (int v : f) remap[static_cast<size_t>(v)] = 0;
+      }
+      std::vector<Vec3> kept;
+      for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+        if (remap[v] == 0) {
+          remap[v] = static_cast<int>(kept.size());
+          kept.push_back(mesh.vertices[v]);
+        }
+      }
+      mesh.vertices = std::move(kept);
+      for (auto& f : mesh.faces) {
+        for (int& v : f) v = remap[static_cast<size_t>(v)];
+      }
+      for (Patch& p : result.patches) {
+        for (int& v : p.corners) v = remap[static_cast<size_t>(v)];
+      }
+    }
+  }
+
+  for (int c = 0; c < n_cycles; ++c) {
+    CycleReport rep;
+    rep.curves = net.cycles[static_cast<size_t>(c)];
+    rep.segments = 4;
+    rep.pairs = {{0, 2}, {1, 3}};
+    rep.patches = 1;
+    rep.irregular_vertices = 0;
+    rep.matching_cost = 0;  // the only pairing of four sides; nothing was matched
+    result.cycles.push_back(std::move(rep));
+  }
+  const MeshCheck check = check_mesh(result.mesh);
+  result.t_junctions = check.t_junctions;
+  result.watertight = check.watertight;
+  result.irregular_vertices = 0;
+  result.min_scaled_jacobian = quad_quality(result.mesh).min;
+  timer.done("meshing");
+  return result;
+}
+
+}  // namespace sketchlift::quad
