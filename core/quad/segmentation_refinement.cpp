@@ -22,7 +22,13 @@ MatchedSegmentation evaluate(const ClosedCurve& curve, const Segmentation& seg, 
     m.cost = matching_costs(m.shapes, m.directions, diameter, options.cost);
     sm = stable_matching(m.cost, options.matching);
   }
-  if (sm.odd_party && depth < 2 && seg.size() + static_cast<int>(sm.odd_party->size()) <= options.max_segments) {
+  int splittable = 0;
+  if (sm.odd_party)
+    for (int k : *sm.odd_party) splittable += seg.locked.empty() || !seg.locked[static_cast<size_t>(k)];
+  // Resolve an odd party by splitting its members only when that leaves an even count;
+  // otherwise the ordinary refinement cuts go on from the partial matching.
+  if (sm.odd_party && depth < 2 && (seg.size() + splittable) % 2 == 0 &&
+      seg.size() + splittable <= options.max_segments) {
     // Split every member of the odd party in two (from the last, so indices stay valid).
     std::vector<int> party = *sm.odd_party;
     std::sort(party.rbegin(), party.rend());
@@ -36,8 +42,18 @@ MatchedSegmentation evaluate(const ClosedCurve& curve, const Segmentation& seg, 
     }
     if (any) return evaluate(curve, split, diameter, options, depth + 1);
   }
+  if (sm.odd_party) {
+    // Unresolvable here: fall back to index tie-breaking, under which symmetric costs
+    // always admit a stable matching.
+    StableMatchingOptions by_index = options.matching;
+    by_index.cyclic_ties = false;
+    sm = stable_matching(m.cost, by_index);
+  }
   m.partner = sm.partner;
-  m.average = matching_cost_squared_mean(m.cost, m.partner);
+  const int unmatched = static_cast<int>(std::count(m.partner.begin(), m.partner.end(), -1));
+  // More unmatched segments than the odd one (an unresolved odd party) is no matching.
+  m.average = unmatched > seg.size() % 2 ? std::numeric_limits<double>::infinity()
+                                         : matching_cost_squared_mean(m.cost, m.partner);
   m.worst = matching_cost_worst(m.cost, m.partner);
   return m;
 }
@@ -109,12 +125,15 @@ Refinement refine_segmentation(const ClosedCurve& curve, const Segmentation& ini
       if (!next || m.average < next->average - 1e-15) next = std::move(m);
     }
     if (!next || !(next->average < cur.average)) {
-      // No single cut lowers the cost: the global mid-edge split.
+      // No single cut lowers the cost: the global mid-edge split, unless that would keep
+      // an odd count odd (locked segments are not split), when the best single cut is taken.
       Segmentation all = cur.segmentation;
       for (int k = n - 1; k >= 0; --k)
         if (unlocked(all, k) && all.length_of(k, len) >= 2 * min_len)
           all = split_segment(all, k, 0.5 * (all.start(k) + all.end(k, len)), len);
-      if (all.size() != n && all.size() <= options.max_segments) next = eval(all);
+      const bool keeps_odd = n % 2 == 1 && all.size() % 2 == 1;
+      if (all.size() != n && all.size() <= options.max_segments && !(keeps_odd && next))
+        next = eval(all);
     }
     if (!next) break;
     ++out.iterations;

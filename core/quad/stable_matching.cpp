@@ -155,6 +155,7 @@ StableMatching stable_matching(const Eigen::MatrixXd& cost, const StableMatching
     std::sort(pref[i].begin(), pref[i].end(), [&](int a, int b) {
       const long long ka = key(cost(i, a)), kb = key(cost(i, b));
       if (ka != kb) return ka < kb;
+      if (!options.cyclic_ties) return a < b;
       return (a - i + n) % n < (b - i + n) % n;
     });
   }

@@ -19,6 +19,9 @@ struct StableMatchingOptions {
   /// symmetric configuration such as an equilateral triangle shows up as an odd party instead
   /// of being decided arbitrarily by index. Ours; see docs/design/quad_general.md.
   double tie_tolerance = 1e-9;
+  /// Break ties by loop order (above). false: by index, which orders all pairs consistently,
+  /// so a symmetric cost matrix then always has a stable matching (no odd party).
+  bool cyclic_ties = true;
 };
 
 /// Irving's stable-roommates algorithm on a symmetric n-by-n cost matrix (lower is preferred).

@@ -124,3 +124,15 @@ TEST(StableMatching, RejectsMalformedPreferences) {
 
 }  // namespace
 }  // namespace sketchlift::quad
+
+namespace sketchlift::quad {
+namespace {
+TEST(StableMatching, IndexTieBreakingNeverGivesAnOddParty) {
+  StableMatchingOptions o;
+  o.cyclic_ties = false;
+  const StableMatching m = stable_matching(Eigen::MatrixXd::Constant(3, 3, 0.5), o);
+  EXPECT_FALSE(m.odd_party.has_value());
+  EXPECT_EQ(m.partner, (std::vector<int>{1, 0, -1}));
+}
+}  // namespace
+}  // namespace sketchlift::quad
