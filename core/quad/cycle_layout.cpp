@@ -159,21 +159,198 @@ Polyline3 CycleLayout::side(int p, int k) const {
   return c;
 }
 
+namespace {
+
+/// A closed sub-loop with the breaks it inherits (arc positions in the sub-loop).
+struct SubLoop {
+  ClosedCurve curve;
+  Segmentation initial;
+};
+
+/// Points strictly between a and b on the straight segment a-b, about `spacing` apart.
+Polyline3 straight_between(const Vec3& a, const Vec3& b, double spacing) {
+  const int m = std::max(2, static_cast<int>(std::ceil((b - a).norm() / spacing)));
+  Polyline3 out;
+  for (int k = 1; k < m; ++k) out.push_back(a + (b - a) * (double(k) / m));
+  return out;
+}
+
+/// Cuts the loop along the straight temporary segment from the end of segment `last` to the
+/// start of segment `first`: sub-loop 0 holds segments first..last plus the segment, sub-loop
+/// 1 the rest plus the segment walked backwards; the segment is locked in both (Fig. 3.8).
+std::array<SubLoop, 2> split_loop(const ClosedCurve& c, const Segmentation& seg, int first, int last) {
+  const int n = seg.size();
+  const double len = c.length();
+  const double a = seg.start(first);
+  double b = seg.end(last, len);
+  if (b <= a) b += len;
+  const double spacing = len / std::max(c.size(), 8);
+  const Vec3 pa = c.at(a), pb = c.at(b);
+  const Polyline3 temp = straight_between(pb, pa, spacing);  // pb -> pa
+  std::array<SubLoop, 2> out;
+  {
+    Polyline3 pts = c.piece(a, b);
+    pts.pop_back();
+    pts.push_back(pb);
+    pts.insert(pts.end(), temp.begin(), temp.end());
+    out[0].curve = make_closed_curve(pts);
+    for (int k = first;; k = (k + 1) % n) {
+      double s = seg.start(k) - a;
+      if (s < 0) s += len;
+      out[0].initial.breaks.push_back(s);
+      out[0].initial.locked.push_back(seg.locked.empty() ? 0 : seg.locked[k]);
+      if (k == last) break;
+    }
+    out[0].initial.breaks.push_back(b - a);
+    out[0].initial.locked.push_back(1);
+  }
+  {
+    Polyline3 pts = c.piece(b, a + len);
+    pts.pop_back();
+    pts.push_back(pa);
+    for (auto it = temp.rbegin(); it != temp.rend(); ++it) pts.push_back(*it);
+    out[1].curve = make_closed_curve(pts);
+    for (int k = (last + 1) % n; k != first; k = (k + 1) % n) {
+      double s = seg.start(k) - b;
+      while (s < 0) s += len;
+      out[1].initial.breaks.push_back(s);
+      out[1].initial.locked.push_back(seg.locked.empty() ? 0 : seg.locked[k]);
+    }
+    out[1].initial.breaks.push_back(a + len - b);
+    out[1].initial.locked.push_back(1);
+  }
+  return out;
+}
+
+/// Joins two layouts that share the temporary segment: coincident vertices merge, the shared
+/// curve is kept once, and the chords crossing it on both sides become one chord.
+CycleLayout merge_layouts(const CycleLayout& a, const CycleLayout& b, double tolerance) {
+  CycleLayout out = a;
+  std::vector<int> vmap(b.vertices.size(), -1);
+  for (size_t v = 0; v < b.vertices.size(); ++v) {
+    for (size_t w = 0; w < a.vertices.size(); ++w)
+      if ((a.vertices[w] - b.vertices[v]).norm() <= tolerance) { vmap[v] = static_cast<int>(w); break; }
+    if (vmap[v] < 0) { vmap[v] = static_cast<int>(out.vertices.size()); out.vertices.push_back(b.vertices[v]); }
+  }
+  // Chord ids of b follow a's; union-find merges chords that cross a shared curve.
+  std::vector<int> parent(static_cast<size_t>(a.chords + b.chords));
+  for (size_t k = 0; k < parent.size(); ++k) parent[k] = static_cast<int>(k);
+  auto find = [&](int x) { while (parent[x] != x) x = parent[x] = parent[parent[x]]; return x; };
+  std::vector<int> cmap(b.curves.size(), -1);
+  std::vector<char> crev(b.curves.size(), 0);
+  for (size_t e = 0; e < b.curves.size(); ++e) {
+    const int from = vmap[b.curve_ends[e][0]], to = vmap[b.curve_ends[e][1]];
+    for (size_t f = 0; f < a.curves.size(); ++f) {
+      const auto& ends = a.curve_ends[f];
+      const bool same = ends[0] == from && ends[1] == to, flip = ends[0] == to && ends[1] == from;
+      if (!same && !flip) continue;
+      // The same curve only if its middle matches too (two sides may share both ends).
+      const Polyline3& pa = a.curves[f];
+      Polyline3 pb = b.curves[e];
+      if (flip) std::reverse(pb.begin(), pb.end());
+      if ((polyline_at(pa, 0.5) - polyline_at(pb, 0.5)).norm() > 1e3 * tolerance) continue;
+      cmap[e] = static_cast<int>(f);
+      crev[e] = flip;
+      out.curve_segment[f] = -1;  // the temporary segment is inside the cycle
+      parent[find(a.chords + b.curve_chord[e])] = find(a.curve_chord[f]);
+      break;
+    }
+    if (cmap[e] < 0) {
+      cmap[e] = static_cast<int>(out.curves.size());
+      out.curves.push_back(b.curves[e]);
+      out.curve_ends.push_back({from, to});
+      out.curve_segment.push_back(b.curve_segment[e]);
+      out.curve_chord.push_back(a.chords + b.curve_chord[e]);
+    }
+  }
+  for (const LayoutPatch& p : b.patches) {
+    LayoutPatch q = p;
+    for (int k = 0; k < 4; ++k) {
+      q.corners[k] = vmap[p.corners[k]];
+      q.sides[k] = cmap[p.sides[k]];
+      q.reversed[k] = static_cast<char>(p.reversed[k] != crev[p.sides[k]]);
+    }
+    q.chords = {a.chords + p.chords[0], a.chords + p.chords[1]};
+    out.patches.push_back(q);
+  }
+  // Renumber chords densely.
+  std::vector<int> dense(parent.size(), -1);
+  int count = 0;
+  for (size_t k = 0; k < parent.size(); ++k)
+    if (dense[find(static_cast<int>(k))] < 0) dense[find(static_cast<int>(k))] = count++;
+  for (int& c : out.curve_chord) c = dense[find(c)];
+  for (LayoutPatch& p : out.patches)
+    for (int& c : p.chords) c = dense[find(c)];
+  out.chords = count;
+  out.irregular_vertices = a.irregular_vertices + b.irregular_vertices;
+  out.min_scaled_jacobian = std::min(a.min_scaled_jacobian, b.min_scaled_jacobian);
+  return out;
+}
+
+CycleLayout layout_loop(const ClosedCurve& curve, const Segmentation& initial,
+                        const CycleLayoutOptions& options, const Deadline& deadline, int depth) {
+  const Refinement r = refine_segmentation(curve, initial, options.refinement, deadline);
+  MatchedSegmentation m = r.result;
+  if (m.size() == 4 && !polychord_graph_connected(m.partner)) {
+    // Four segments admit one layout only, opposite pairs (a single patch); adjacent pairs
+    // would cut the cycle forever.
+    m.partner = {2, 3, 0, 1};
+    m.average = matching_cost_squared_mean(m.cost, m.partner);
+    m.worst = matching_cost_worst(m.cost, m.partner);
+  }
+  for (int p : m.partner)
+    if (p < 0)
+      throw Unsolvable("/cycles", "no perfect stable matching of the cycle's segments was found");
+  if (polychord_graph_connected(m.partner)) {
+    std::optional<CycleLayout> out = connected_layout(curve, m, options, deadline);
+    if (!out) throw Unsolvable("/cycles", "no valid quad layout for the cycle's segment pairs");
+    return std::move(*out);
+  }
+  if (depth >= 6)
+    throw Unsolvable("/cycles", "the cycle's poly-chord graph stays disconnected after splitting");
+  // Cut off a component whose segments run contiguously along the loop (one always
+  // exists: components never cross), the smallest such.
+  const int n = m.size();
+  int first = -1, last = -1;
+  size_t best = 0;
+  for (const auto& comp : polychord_components(m.partner)) {
+    if (static_cast<int>(comp.size()) == n) continue;
+    std::vector<char> in(n, 0);
+    for (int k : comp) in[k] = 1;
+    // Contiguous iff exactly one position where "in" starts cyclically.
+    int starts = 0, s = -1;
+    for (int k = 0; k < n; ++k)
+      if (in[k] && !in[(k + n - 1) % n]) { ++starts; s = k; }
+    if (starts != 1) continue;
+    if (first < 0 || comp.size() < best) {
+      first = s;
+      last = (s + static_cast<int>(comp.size()) - 1) % n;
+      best = comp.size();
+    }
+  }
+  if (first < 0) throw Unsolvable("/cycles", "could not split the cycle's disconnected poly-chord graph");
+  const std::array<SubLoop, 2> parts = split_loop(curve, m.segmentation, first, last);
+  const CycleLayout la = layout_loop(parts[0].curve, parts[0].initial, options, deadline, depth + 1);
+  const CycleLayout lb = layout_loop(parts[1].curve, parts[1].initial, options, deadline, depth + 1);
+  CycleLayout out = merge_layouts(la, lb, 1e-9 * std::max(curve.diameter(), 1e-300));
+  out.boundary = curve;
+  out.segmentation = m.segmentation;
+  out.pairs.clear();
+  for (int i = 0; i < n; ++i)
+    if (m.partner[i] > i) out.pairs.push_back({i, m.partner[i]});
+  out.matching_cost = matching_cost_mean(m.cost, m.partner);
+  out.matching_cost_squared = m.average;
+  return out;
+}
+
+}  // namespace
+
 CycleLayout cycle_layout(const Polyline3& loop, const std::vector<int>& joins,
                          const CycleLayoutOptions& options, const Deadline& deadline) {
   const ClosedCurve curve = make_closed_curve(loop);
   const std::vector<int> j = curve.size() == static_cast<int>(loop.size()) ? joins : std::vector<int>{};
   const Segmentation initial = initial_segmentation(curve, j, options.segmentation);
-  const Refinement r = refine_segmentation(curve, initial, options.refinement, deadline);
-  const MatchedSegmentation& m = r.result;
-  for (int p : m.partner)
-    if (p < 0)
-      throw Unsolvable("/cycles", "no perfect stable matching of the cycle's segments was found");
-  if (!polychord_graph_connected(m.partner))
-    throw Unsolvable("/cycles", "the cycle's poly-chord graph is disconnected (sub-cycle splitting not supported)");
-  std::optional<CycleLayout> out = connected_layout(curve, m, options, deadline);
-  if (!out) throw Unsolvable("/cycles", "no valid quad layout for the cycle's segment pairs");
-  return std::move(*out);
+  return layout_loop(curve, initial, options, deadline, 0);
 }
 
 std::vector<int> chord_intervals(const CycleLayout& layout, double edge_length) {

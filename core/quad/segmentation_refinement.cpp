@@ -6,6 +6,8 @@
 #include <limits>
 #include <optional>
 
+#include "core/quad/polychord_layout.h"
+
 namespace sketchlift::quad {
 namespace {
 
@@ -86,7 +88,7 @@ Refinement refine_segmentation(const ClosedCurve& curve, const Segmentation& ini
   double best_cost = std::numeric_limits<double>::infinity();
   double best_worst = std::numeric_limits<double>::infinity();
   for (;;) {
-    if (cur.size() % 2 == 0) {
+    if (cur.size() % 2 == 0 && (options.allow_disconnected || polychord_graph_connected(cur.partner))) {
       best = cur;
       best_cost = cur.average;
       best_worst = cur.worst;

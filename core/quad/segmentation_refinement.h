@@ -22,6 +22,10 @@ struct RefinementOptions {
   double min_segment_fraction = 0.02;
   /// Dominant-pair direction updates per evaluated segmentation (thesis: one per iteration).
   int direction_updates = 1;
+  /// false: an even segmentation whose poly-chord graph is disconnected is never kept as
+  /// the answer; refinement goes on (ours: a connected graph needs no temporary segments,
+  /// which the thesis adds only as a fallback, Fig. 3.8).
+  bool allow_disconnected = false;
 };
 
 /// A segmentation with its bridge directions, costs and stable matching.

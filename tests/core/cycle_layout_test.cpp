@@ -178,6 +178,19 @@ TEST(CycleLayout, PentagonOnASaddleStaysNearIt) {
   check(test::mapped_polygon(uv, f, 0.02), {5, 1, 10}, &f, 0.01);
 }
 
+TEST(CycleLayout, UShapeIsSplitIntoConnectedSubCycles) {
+  const CycleLayout l = check(polygon2({{0, 0}, {3, 0}, {3, 2}, {2, 2}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}), {});
+  EXPECT_GE(l.patches.size(), 3u);
+}
+
+TEST(CycleLayout, LetterTIsMeshed) {
+  check(polygon2({{0, 2}, {0, 1.5}, {0.75, 1.5}, {0.75, 0}, {1.25, 0}, {1.25, 1.5}, {2, 1.5}, {2, 2}}), {});
+}
+
+TEST(CycleLayout, LetterCIsMeshed) {
+  check(polygon2({{0, 0}, {2, 0}, {2, 0.5}, {0.5, 0.5}, {0.5, 1.5}, {2, 1.5}, {2, 2}, {0, 2}}), {});
+}
+
 TEST(CycleLayout, IsDeterministic) {
   const Polyline3 loop = test::regular_polygon(5);
   const CycleLayout a = cycle_layout(loop, {}, {}, Deadline::never());
