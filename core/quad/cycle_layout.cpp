@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <numeric>
 #include <optional>
 
 #include "core/errors.h"
@@ -287,6 +288,38 @@ CycleLayout merge_layouts(const CycleLayout& a, const CycleLayout& b, double tol
   return out;
 }
 
+/// `seg` with every break moved to the nearest input sample of `c`. Throws Unsolvable when
+/// two breaks would land on one sample (the loop is sampled too coarsely for its layout).
+struct Snapped {
+  Segmentation seg;
+  bool rotated = false;  ///< the last break moved onto sample 0: indices shifted by one
+};
+
+Snapped snapped(const ClosedCurve& c, const Segmentation& seg) {
+  Segmentation out = seg;
+  const int n = c.size();
+  for (double& b : out.breaks) {
+    int k = static_cast<int>(std::upper_bound(c.arc.begin(), c.arc.end(), b) - c.arc.begin()) - 1;
+    k = std::clamp(k, 0, n - 1);
+    const double next = c.arc[static_cast<size_t>(k) + 1];
+    b = (b - c.arc[static_cast<size_t>(k)] <= next - b) ? c.arc[static_cast<size_t>(k)] : (k + 1 == n ? 0.0 : next);
+  }
+  const size_t m = out.breaks.size();
+  const bool rotated = m > 1 && out.breaks.back() == 0.0;
+  std::vector<size_t> order;
+  if (rotated) order.push_back(m - 1);
+  for (size_t k = 0; k + (rotated ? 1 : 0) < m; ++k) order.push_back(k);
+  for (size_t k = 1; k < m; ++k)
+    if (!(out.breaks[order[k]] > out.breaks[order[k - 1]]))
+      throw Unsolvable("/cycles", "the cycle is sampled too coarsely for its quad layout");
+  Segmentation r;
+  for (size_t k : order) {
+    r.breaks.push_back(out.breaks[k]);
+    r.locked.push_back(out.locked.empty() ? 0 : out.locked[k]);
+  }
+  return {r, rotated};
+}
+
 CycleLayout layout_loop(const ClosedCurve& curve, const Segmentation& initial,
                         const CycleLayoutOptions& options, const Deadline& deadline, int depth) {
   const Refinement r = refine_segmentation(curve, initial, options.refinement, deadline);
@@ -301,6 +334,21 @@ CycleLayout layout_loop(const ClosedCurve& curve, const Segmentation& initial,
   for (int p : m.partner)
     if (p < 0)
       throw Unsolvable("/cycles", "no perfect stable matching of the cycle's segments was found");
+  if (options.snap_to_samples) {
+    const Snapped snap = snapped(curve, m.segmentation);
+    if (snap.rotated) {
+      // Segment i became i+1: shift the partners and costs with it.
+      const int n = m.size();
+      std::vector<int> p(n);
+      for (int i = 0; i < n; ++i) p[(i + 1) % n] = (m.partner[i] + 1) % n;
+      m.partner = p;
+      Eigen::MatrixXd c(n, n);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) c((i + 1) % n, (j + 1) % n) = m.cost(i, j);
+      m.cost = c;
+    }
+    m.segmentation = snap.seg;
+  }
   if (polychord_graph_connected(m.partner)) {
     std::optional<CycleLayout> out = connected_layout(curve, m, options, deadline);
     if (!out) throw Unsolvable("/cycles", "no valid quad layout for the cycle's segment pairs");

@@ -16,6 +16,9 @@ struct CycleLayoutOptions {
   RefinementOptions refinement;
   InteriorVertexOptions interior;
   int curve_samples = 17;  ///< points per interior layout curve (the mesher resamples them)
+  /// Move every segment break onto the nearest input sample after refinement, so that a
+  /// network mesher can cut its curves at sample indices (quadrangulate() sets this).
+  bool snap_to_samples = false;
 };
 
 /// One four-sided patch: side k runs corners[k] -> corners[k+1] along curves[sides[k]]

@@ -191,6 +191,19 @@ TEST(CycleLayout, LetterCIsMeshed) {
   check(polygon2({{0, 0}, {2, 0}, {2, 0.5}, {0.5, 0.5}, {0.5, 1.5}, {2, 1.5}, {2, 2}, {0, 2}}), {});
 }
 
+TEST(CycleLayout, SnappedBreaksLieOnInputSamples) {
+  const Polyline3 loop = test::regular_polygon(5, 0.03);
+  CycleLayoutOptions o;
+  o.snap_to_samples = true;
+  const CycleLayout l = cycle_layout(loop, {}, o, Deadline::never());
+  EXPECT_EQ(l.patches.size(), 5u);
+  for (double b : l.segmentation.breaks) {
+    bool on_sample = false;
+    for (double a : l.boundary.arc) on_sample |= a == b;
+    EXPECT_TRUE(on_sample) << b;
+  }
+}
+
 TEST(CycleLayout, IsDeterministic) {
   const Polyline3 loop = test::regular_polygon(5);
   const CycleLayout a = cycle_layout(loop, {}, {}, Deadline::never());
