@@ -634,6 +634,64 @@ TEST(SvgHostile, DoctypeWithoutEntitiesIsAcceptedAndEntitiesAreNeverExpanded) {
   EXPECT_NE(error_of<ParseError>([] { read(svg("<path d=\"M0 0 L&foo; 1\"/>")); }), "NO ERROR");
 }
 
+TEST(SvgHostile, EntityDeclarationsAreRefusedEvenWhenHarmless) {
+  EXPECT_NE(error_of<ParseError>([] {
+              read("<!DOCTYPE svg [<!ENTITY a \"M0 0 L1 1\">]><svg><path d=\"&a;\"/></svg>");
+            }).find("entities"),
+            std::string::npos);
+  // Other internal-subset declarations are not entities and are accepted (and ignored).
+  EXPECT_EQ(read("<!DOCTYPE svg [<!ATTLIST svg a CDATA #IMPLIED>]><svg><path d=\"M0 0 L1 1\"/></svg>").strokes.size(), 1u);
+}
+
+TEST(SvgHostile, NestingThroughUseIsBounded) {
+  // Each <g> uses the previous one: 40 levels of use -> 80+ levels of rendering.
+  std::string body = "<defs><path id=\"l0\" d=\"M0 0 L1 1\"/>";
+  for (int i = 1; i <= 40; ++i)
+    body += "<g id=\"l" + std::to_string(i) + "\"><use href=\"#l" + std::to_string(i - 1) + "\"/></g>";
+  body += "</defs><use href=\"#l40\"/>";
+  EXPECT_NE(error_of<TooLarge>([&] { read(svg(body)); }).find("deeper than 64"), std::string::npos);
+}
+
+TEST(SvgHostile, MutatedDocumentsNeverCrash) {
+  // Random byte edits of a real file: each result parses or raises a typed sketchlift::Error.
+  const std::string base = [] {
+    std::ifstream in(std::filesystem::path(SKETCHLIFT_SHARED_DATA) / "drawings" / "boy.svg", std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }();
+  ASSERT_GT(base.size(), 1000u);
+  std::uint64_t state = 12345;
+  auto next = [&] { state = state * 6364136223846793005ULL + 1442695040888963407ULL; return state >> 33; };
+  const std::string alphabet = "<>/=\"'&;#-+.,eE0123456789 MmLlCcAaZz()%";
+  int parsed = 0, refused = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::string doc = base;
+    for (int k = 0; k < 4; ++k) {
+      const std::size_t at = next() % doc.size();
+      switch (next() % 3) {
+        case 0: doc[at] = alphabet[next() % alphabet.size()]; break;
+        case 1: doc.erase(at, 1 + next() % 8); break;
+        default: doc.insert(at, 1, alphabet[next() % alphabet.size()]); break;
+      }
+    }
+    try {
+      const Drawing d = read(doc);
+      ASSERT_EQ(d.strokes.size(), d.closed.size());
+      for (const Polyline2& s : d.strokes) {
+        ASSERT_GE(s.size(), 2u);
+        for (const Vec2& p : s) ASSERT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y()));
+      }
+      ++parsed;
+    } catch (const Error&) {
+      ++refused;
+    }
+  }
+  EXPECT_EQ(parsed + refused, 400);
+  EXPECT_GT(refused, 0);
+  EXPECT_GT(parsed, 0);
+}
+
 TEST(SvgHostile, DeepNestingIsTooLarge) {
   std::string doc = "<svg>";
   for (int i = 0; i < 10'000; ++i) doc += "<g>";
