@@ -438,3 +438,42 @@ TEST(GltfReader, JointIndexOutOfRangeIsInvalid) {
 
 }  // namespace
 }  // namespace sketchlift::api
+
+namespace sketchlift::api {
+namespace {
+
+// Bad input must never crash or escape as anything but a typed error: flip bytes of the
+// GLB (header, JSON and BIN) and of the glTF JSON text with a fixed seed.
+TEST(GltfReader, MutatedInputOnlyEverRaisesTypedErrors) {
+  const std::string glb = rig_bytes("RiggedSimple");
+  const std::string text = glb_to_gltf(glb).dump();
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;
+  const auto next = [&] {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
+  int read = 0, rejected = 0;
+  for (int round = 0; round < 400; ++round) {
+    const bool binary = round % 2 == 0;
+    std::string bytes = binary ? glb : text;
+    const int flips = 1 + static_cast<int>(next() % 4);
+    for (int k = 0; k < flips; ++k) {
+      const std::size_t at = next() % bytes.size();
+      bytes[at] = binary ? static_cast<char>(next() & 0xFF) : "0123456789{}[],:\"-e."[next() % 20];
+    }
+    try {
+      const rig::Rig rig = binary ? read_rig_glb(bytes, Limits{}) : read_rig_gltf_json(bytes, Limits{});
+      expect_valid_skin(rig);
+      ++read;
+    } catch (const sketchlift::Error&) {
+      ++rejected;
+    }
+  }
+  EXPECT_EQ(read + rejected, 400);
+  EXPECT_GT(rejected, 0);
+}
+
+}  // namespace
+}  // namespace sketchlift::api
