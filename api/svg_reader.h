@@ -38,6 +38,7 @@ struct SvgReadOptions {
 /// non-finite results), <use> cycles -> InvalidInput; more than limits.max_svg_elements
 /// elements (counting <use> instances), more than limits.max_points points or
 /// limits.max_strokes strokes -> TooLarge; nesting deeper than limits.max_svg_depth -> TooLarge.
+/// A valid document may yield no strokes (all hidden or fill-only): the endpoint decides.
 Drawing read_svg(std::string_view document, const SvgReadOptions& options, const Limits& limits);
 
 }  // namespace sketchlift::api
