@@ -15,6 +15,7 @@
 #include "core/quad/coons_patch.h"
 #include "core/quad/corners.h"
 #include "core/quad/cycle_boundary.h"
+#include "core/quad/find_cycles.h"
 #include "core/quad/interval_assignment.h"
 
 namespace sketchlift::quad {
@@ -102,11 +103,9 @@ Polyline3 resample(const Polyline3& p, int n) {
   return out;
 }
 
-/// The cycle-finding hook: the network with its cycles found (quad/find_cycles.h).
+/// The network with its cycles found (curves snapped and split; quad/find_cycles.h).
 CurveNetwork find_network_cycles(const CurveNetwork& network, const Deadline& deadline) {
-  (void)network;
-  (void)deadline;
-  throw InvalidInput("/cycles", "no cycles given, and finding cycles is not available in this build");
+  return find_cycles(network, FindCyclesOptions{}, deadline).network;
 }
 
 std::string cycle_where(int c) { return "/cycles/" + std::to_string(c); }
