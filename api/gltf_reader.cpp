@@ -466,6 +466,10 @@ rig::SkinnedMesh read_primitive(const tinygltf::Model& model, int mesh, int prim
     }
     if (ji < 0 || wi < 0)
       loc.invalid(path + "/attributes", jname + " and " + wname + " must come together");
+    for (const auto& [index, name] : {std::pair{ji, jname}, std::pair{wi, wname}})
+      if (static_cast<std::size_t>(index) < model.accessors.size() && model.accessors[index].count != nv)
+        loc.invalid(at("/accessors", index) + "/count", name + " count differs from the POSITION count " +
+                                                           std::to_string(nv));
     const AccessorValues joints = read_accessor(model, ji, loc, path + "/attributes/" + jname, nv);
     const AccessorValues weights = read_accessor(model, wi, loc, path + "/attributes/" + wname, nv);
     expect_format(model, ji, TINYGLTF_TYPE_VEC4,
@@ -477,8 +481,6 @@ rig::SkinnedMesh read_primitive(const tinygltf::Model& model, int mesh, int prim
       loc.invalid(at("/accessors", ji) + "/normalized", jname + " must not be normalized");
     if (model.accessors[wi].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !model.accessors[wi].normalized)
       loc.invalid(at("/accessors", wi) + "/normalized", "integer " + wname + " must be normalized");
-    if (joints.count != nv || weights.count != nv)
-      loc.invalid(path + "/attributes", jname + "/" + wname + " count differs from POSITION count");
     expect_finite(weights, wi, loc, wname);
     for (std::size_t v = 0; v < nv; ++v)
       for (int k = 0; k < 4; ++k) {
@@ -672,6 +674,9 @@ GlbChunks split_glb(std::string_view bytes) {
     if (first) {
       if (chunk_type != 0x4E4F534Au) return fail("the first chunk is not JSON");
       out.json = data;
+      // Padding is spaces by the spec; tolerate NUL padding from sloppy exporters.
+      while (!out.json.empty() && (out.json.back() == '\0' || out.json.back() == ' '))
+        out.json.remove_suffix(1);
       first = false;
     } else if (chunk_type == 0x004E4942u && !have_bin) {
       out.bin = data;

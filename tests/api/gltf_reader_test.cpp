@@ -349,6 +349,23 @@ TEST(GltfReader, OutOfRangeReferencesAreInvalid) {
                              "/rig/gltf/accessors/" + std::to_string(accessor), "past the end");
 }
 
+TEST(GltfReader, AttributeCountMismatchIsInvalid) {
+  json doc = glb_to_gltf(rig_bytes("RiggedSimple"));
+  const int accessor = doc["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"];
+  doc["accessors"][accessor]["count"] = 95;
+  expect_error<InvalidInput>([&] { read_rig_gltf_json(doc.dump(), Limits{}); },
+                             "/rig/gltf/accessors/" + std::to_string(accessor) + "/count",
+                             "differs from the POSITION count 96");
+}
+
+TEST(GltfReader, NulPaddedJsonChunkIsAccepted) {
+  const std::string original = rig_bytes("RiggedSimple");
+  const GlbChunks chunks = split_glb(original);
+  const std::string glb = make_glb(std::string(chunks.json) + std::string(3, '\0'), chunks.bin);
+  EXPECT_EQ(read_rig_glb(glb, Limits{}).meshes[0].positions,
+            read_rig_glb(original, Limits{}).meshes[0].positions);
+}
+
 // A second buffer holding extra data, appended as a data: URI; returns its bufferView index.
 int add_view(json& doc, const std::string& bytes) {
   doc["buffers"].push_back({{"byteLength", bytes.size()},
