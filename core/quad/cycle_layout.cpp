@@ -295,7 +295,7 @@ struct Snapped {
   bool rotated = false;  ///< the last break moved onto sample 0: indices shifted by one
 };
 
-Snapped snapped(const ClosedCurve& c, const Segmentation& seg) {
+Snapped snapped(const ClosedCurve& c, const Segmentation& seg, const std::string& where) {
   Segmentation out = seg;
   const int n = c.size();
   for (double& b : out.breaks) {
@@ -311,7 +311,7 @@ Snapped snapped(const ClosedCurve& c, const Segmentation& seg) {
   for (size_t k = 0; k + (rotated ? 1 : 0) < m; ++k) order.push_back(k);
   for (size_t k = 1; k < m; ++k)
     if (!(out.breaks[order[k]] > out.breaks[order[k - 1]]))
-      throw Unsolvable("/cycles", "the cycle is sampled too coarsely for its quad layout");
+      throw Unsolvable(where, "the cycle is sampled too coarsely for its quad layout");
   Segmentation r;
   for (size_t k : order) {
     r.breaks.push_back(out.breaks[k]);
@@ -333,9 +333,9 @@ CycleLayout layout_loop(const ClosedCurve& curve, const Segmentation& initial,
   }
   for (int p : m.partner)
     if (p < 0)
-      throw Unsolvable("/cycles", "no perfect stable matching of the cycle's segments was found");
+      throw Unsolvable(options.error_pointer, "no perfect stable matching of the cycle's segments was found");
   if (options.snap_to_samples) {
-    const Snapped snap = snapped(curve, m.segmentation);
+    const Snapped snap = snapped(curve, m.segmentation, options.error_pointer);
     if (snap.rotated) {
       // Segment i became i+1: shift the partners and costs with it.
       const int n = m.size();
@@ -351,11 +351,11 @@ CycleLayout layout_loop(const ClosedCurve& curve, const Segmentation& initial,
   }
   if (polychord_graph_connected(m.partner)) {
     std::optional<CycleLayout> out = connected_layout(curve, m, options, deadline);
-    if (!out) throw Unsolvable("/cycles", "no valid quad layout for the cycle's segment pairs");
+    if (!out) throw Unsolvable(options.error_pointer, "no valid quad layout for the cycle's segment pairs");
     return std::move(*out);
   }
   if (depth >= 6)
-    throw Unsolvable("/cycles", "the cycle's poly-chord graph stays disconnected after splitting");
+    throw Unsolvable(options.error_pointer, "the cycle's poly-chord graph stays disconnected after splitting");
   // Cut off a component whose segments run contiguously along the loop (one always
   // exists: components never cross), the smallest such.
   const int n = m.size();
@@ -376,7 +376,7 @@ CycleLayout layout_loop(const ClosedCurve& curve, const Segmentation& initial,
       best = comp.size();
     }
   }
-  if (first < 0) throw Unsolvable("/cycles", "could not split the cycle's disconnected poly-chord graph");
+  if (first < 0) throw Unsolvable(options.error_pointer, "could not split the cycle's disconnected poly-chord graph");
   const std::array<SubLoop, 2> parts = split_loop(curve, m.segmentation, first, last);
   const CycleLayout la = layout_loop(parts[0].curve, parts[0].initial, options, deadline, depth + 1);
   const CycleLayout lb = layout_loop(parts[1].curve, parts[1].initial, options, deadline, depth + 1);

@@ -1,6 +1,7 @@
 // core/quad/cycle_layout.h — one closed curve -> a layout of four-sided patches (thesis 3.2).
 #pragma once
 #include <array>
+#include <string>
 #include <vector>
 
 #include "core/deadline.h"
@@ -19,6 +20,8 @@ struct CycleLayoutOptions {
   /// Move every segment break onto the nearest input sample after refinement, so that a
   /// network mesher can cut its curves at sample indices (quadrangulate() sets this).
   bool snap_to_samples = false;
+  /// JSON pointer named by the Unsolvable errors (quadrangulate() passes "/cycles/<i>").
+  std::string error_pointer = "/cycles";
 };
 
 /// One four-sided patch: side k runs corners[k] -> corners[k+1] along curves[sides[k]]

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <optional>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -15,6 +17,7 @@
 #include "core/quad/coons_patch.h"
 #include "core/quad/corners.h"
 #include "core/quad/cycle_boundary.h"
+#include "core/quad/cycle_layout.h"
 #include "core/quad/find_cycles.h"
 #include "core/quad/interval_assignment.h"
 
@@ -110,6 +113,33 @@ CurveNetwork find_network_cycles(const CurveNetwork& network, const Deadline& de
 
 std::string cycle_where(int c) { return "/cycles/" + std::to_string(c); }
 
+/// Boundary sample index of every vertex of a general layout that lies on the cycle
+/// (-1 for interior ones); the layout's breaks were snapped onto samples.
+std::vector<int> layout_vertex_samples(const CycleLayout& l, const CycleBoundary& b) {
+  std::vector<int> out(l.vertices.size(), -1);
+  std::vector<char> on_boundary(l.vertices.size(), 0);
+  for (size_t e = 0; e < l.curves.size(); ++e)
+    if (l.curve_segment[e] >= 0) on_boundary[l.curve_ends[e][0]] = on_boundary[l.curve_ends[e][1]] = 1;
+  for (size_t v = 0; v < l.vertices.size(); ++v) {
+    if (!on_boundary[v]) continue;
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < b.points.size(); ++k) {
+      const double d = (b.points[k] - l.vertices[v]).squaredNorm();
+      if (d < best) { best = d; out[v] = static_cast<int>(k); }
+    }
+  }
+  return out;
+}
+
+std::vector<int> layout_boundary_samples(const CycleLayout& l, const CycleBoundary& b) {
+  std::vector<int> out;
+  for (int k : layout_vertex_samples(l, b))
+    if (k >= 0) out.push_back(k);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 struct StageTimer {
   const QuadrangulateOptions& options;
   Clock::time_point start = Clock::now();
@@ -152,18 +182,23 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
 
   // ---- segmentation: corners, then breakpoints per curve ----------------------------------
   std::vector<std::vector<int>> corner_samples(static_cast<size_t>(n_cycles));
+  std::vector<std::optional<CycleLayout>> general(static_cast<size_t>(n_cycles));
   std::vector<ProblemLocation> unsupported;
   for (int c = 0; c < n_cycles; ++c) {
     deadline.check("segmentation");
     const CycleBoundary& b = boundary[static_cast<size_t>(c)];
     const Corners corners = find_corners(b.points, b.step_start, options.corners);
-    if (corners.samples.size() != 4) {
-      std::ostringstream msg;
-      msg << "cycle " << c << " has " << corners.samples.size()
-          << " corners; only four-sided cycles (exactly 4 corners) are supported here";
-      unsupported.push_back({cycle_where(c), msg.str()});
-    }
     corner_samples[static_cast<size_t>(c)] = corners.samples;
+    if (corners.samples.size() != 4) {
+      // Not four-cornered: the general layouter (thesis 3.2, core/quad/cycle_layout.h);
+      // its boundary vertices become this cycle's breakpoints.
+      CycleLayoutOptions lo;
+      lo.segmentation.corners = options.corners;
+      lo.snap_to_samples = true;
+      lo.error_pointer = cycle_where(c);
+      general[static_cast<size_t>(c)] = cycle_layout(b.points, b.step_start, lo, deadline);
+      corner_samples[static_cast<size_t>(c)] = layout_boundary_samples(*general[static_cast<size_t>(c)], b);
+    }
   }
   if (!unsupported.empty()) {
     const std::string detail =
@@ -267,35 +302,84 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
       }
     }
 
-    // ---- the four-sided layouter: one patch per cycle, sides from corner to corner --------
+    // ---- the layouters: four-sided cycles are one patch, sides from corner to corner;
+    // other cycles take the patches of their general layout (core/quad/cycle_layout.h) ----
+    // The spans along cycle c from boundary sample `from` to boundary sample `to`.
+    auto walk = [&](int c, int from, int to) {
+      const CycleBoundary& b = boundary[static_cast<size_t>(c)];
+      const int m = static_cast<int>(b.points.size());
+      const int steps = static_cast<int>(b.step_start.size());
+      std::vector<SpanUse> uses;
+      int p = from;
+      do {
+        const int step = b.step[static_cast<size_t>(p)];
+        const int next_start = b.step_start[static_cast<size_t>((step + 1) % steps)];
+        int q = (p + 1) % m;
+        while (q != next_start && !is_break(b.curve[static_cast<size_t>(q)], b.curve_point[static_cast<size_t>(q)])) {
+          q = (q + 1) % m;
+        }
+        const int curve = b.curve[static_cast<size_t>(p)];
+        const CurveRef& ref = net.cycles[static_cast<size_t>(c)][static_cast<size_t>(step)];
+        const int last = static_cast<int>(net.curves[static_cast<size_t>(curve)].points.size()) - 1;
+        const int a = b.curve_point[static_cast<size_t>(p)];
+        const int e = q == next_start ? (ref.reversed ? 0 : last) : b.curve_point[static_cast<size_t>(q)];
+        const int span = span_at.at({curve, std::min(a, e)});
+        uses.push_back({span, a > e});
+        p = q;
+      } while (p != to);
+      return uses;
+    };
     std::vector<PatchLayout> patches;
     for (int c = 0; c < n_cycles; ++c) {
       const CycleBoundary& b = boundary[static_cast<size_t>(c)];
       const auto& corners = corner_samples[static_cast<size_t>(c)];
-      const int m = static_cast<int>(b.points.size());
-      const int steps = static_cast<int>(b.step_start.size());
+      if (general[static_cast<size_t>(c)]) {
+        const CycleLayout& l = *general[static_cast<size_t>(c)];
+        const std::vector<int> sample = layout_vertex_samples(l, b);
+        std::vector<int> vnode(l.vertices.size(), -1);
+        for (size_t v = 0; v < l.vertices.size(); ++v) {
+          if (sample[v] >= 0) {
+            const size_t k = static_cast<size_t>(sample[v]);
+            vnode[v] = key_node[static_cast<size_t>(key_index.at({b.curve[k], b.curve_point[k]}))];
+          } else {
+            vnode[v] = static_cast<int>(graph.nodes.size());
+            graph.nodes.push_back(l.vertices[v]);
+          }
+        }
+        std::vector<std::vector<SpanUse>> curve_uses(l.curves.size());
+        for (size_t e = 0; e < l.curves.size(); ++e) {
+          const int from = l.curve_ends[e][0], to = l.curve_ends[e][1];
+          if (l.curve_segment[e] >= 0) {
+            curve_uses[e] = walk(c, sample[static_cast<size_t>(from)], sample[static_cast<size_t>(to)]);
+          } else {
+            Span sp;
+            sp.points = l.curves[e];
+            sp.node = {vnode[static_cast<size_t>(from)], vnode[static_cast<size_t>(to)]};
+            sp.length = polyline_length(sp.points);
+            curve_uses[e] = {{static_cast<int>(graph.spans.size()), false}};
+            graph.spans.push_back(std::move(sp));
+          }
+        }
+        for (const LayoutPatch& lp : l.patches) {
+          PatchLayout patch;
+          patch.cycle = c;
+          for (int k = 0; k < 4; ++k) {
+            std::vector<SpanUse> uses = curve_uses[static_cast<size_t>(lp.sides[k])];
+            if (lp.reversed[k]) {
+              std::reverse(uses.begin(), uses.end());
+              for (SpanUse& u : uses) u.reversed = !u.reversed;
+            }
+            patch.sides[static_cast<size_t>(k)] = std::move(uses);
+          }
+          patches.push_back(std::move(patch));
+        }
+        continue;
+      }
       PatchLayout patch;
       patch.cycle = c;
       for (int side = 0; side < 4; ++side) {
-        const int from = corners[static_cast<size_t>(side)];
-        const int to = corners[static_cast<size_t>((side + 1) % 4)];
-        int p = from;
-        do {
-          const int step = b.step[static_cast<size_t>(p)];
-          const int next_start = b.step_start[static_cast<size_t>((step + 1) % steps)];
-          int q = (p + 1) % m;
-          while (q != next_start && !is_break(b.curve[static_cast<size_t>(q)], b.curve_point[static_cast<size_t>(q)])) {
-            q = (q + 1) % m;
-          }
-          const int curve = b.curve[static_cast<size_t>(p)];
-          const CurveRef& ref = net.cycles[static_cast<size_t>(c)][static_cast<size_t>(step)];
-          const int last = static_cast<int>(net.curves[static_cast<size_t>(curve)].points.size()) - 1;
-          const int a = b.curve_point[static_cast<size_t>(p)];
-          const int e = q == next_start ? (ref.reversed ? 0 : last) : b.curve_point[static_cast<size_t>(q)];
-          const int span = span_at.at({curve, std::min(a, e)});
-          patch.sides[static_cast<size_t>(side)].push_back({span, a > e});
-          p = q;
-        } while (p != to);
+        patch.sides[static_cast<size_t>(side)] =
+            walk(c, corners[static_cast<size_t>(side)], corners[static_cast<size_t>((side + 1) % 4)]);
       }
       patches.push_back(std::move(patch));
     }
@@ -482,20 +566,30 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
     }
   }
 
+  int irregular = 0;
   for (int c = 0; c < n_cycles; ++c) {
     CycleReport rep;
     rep.curves = net.cycles[static_cast<size_t>(c)];
-    rep.segments = 4;
-    rep.pairs = {{0, 2}, {1, 3}};
-    rep.patches = 1;
-    rep.irregular_vertices = 0;
-    rep.matching_cost = 0;  // the only pairing of four sides; nothing was matched
+    if (const auto& l = general[static_cast<size_t>(c)]) {
+      rep.segments = l->segments();
+      rep.pairs = l->pairs;
+      rep.patches = static_cast<int>(l->patches.size());
+      rep.irregular_vertices = l->irregular_vertices;
+      rep.matching_cost = l->matching_cost;
+      irregular += l->irregular_vertices;
+    } else {
+      rep.segments = 4;
+      rep.pairs = {{0, 2}, {1, 3}};
+      rep.patches = 1;
+      rep.irregular_vertices = 0;
+      rep.matching_cost = 0;  // the only pairing of four sides; nothing was matched
+    }
     result.cycles.push_back(std::move(rep));
   }
   const MeshCheck check = check_mesh(result.mesh);
   result.t_junctions = check.t_junctions;
   result.watertight = check.watertight;
-  result.irregular_vertices = 0;
+  result.irregular_vertices = irregular;
   result.min_scaled_jacobian = quad_quality(result.mesh).min;
   timer.done("meshing");
   return result;
