@@ -1,0 +1,43 @@
+#include "core/mesh/quad_quality.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace sketchlift {
+namespace {
+
+TEST(QuadQuality, RectangleIsOneEverywhere) {
+  const auto sj = scaled_jacobians({0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0, 1, 0});
+  for (double s : sj) EXPECT_NEAR(s, 1.0, 1e-15);
+}
+
+TEST(QuadQuality, RhombusIsTheSineOfItsAngle) {
+  // 60-degree rhombus: every corner's scaled Jacobian is sin(60) = sin(120).
+  const double c = std::cos(M_PI / 3), s = std::sin(M_PI / 3);
+  const auto sj = scaled_jacobians({0, 0, 0}, {1, 0, 0}, {1 + c, s, 0}, {c, s, 0});
+  for (double v : sj) EXPECT_NEAR(v, std::sqrt(3.0) / 2, 1e-12);
+}
+
+TEST(QuadQuality, ReflexCornerIsNegative) {
+  // Dart (arrowhead): the corner at (1, 0.3) is reflex.
+  const auto sj = scaled_jacobians({0, 0, 0}, {2, 0, 0}, {1, 0.3, 0}, {1, 2, 0});
+  EXPECT_LT(sj[2], 0.0);
+  EXPECT_GT(sj[0], 0.0);
+}
+
+TEST(QuadQuality, MeshMinimumAndDegenerate) {
+  PolyMesh m;
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0, 0}, {2, 1, 0}};
+  m.faces = {{0, 1, 2, 3}, {1, 4, 5, 2}, {0, 1, 2}};
+  QuadQuality q = quad_quality(m);
+  EXPECT_EQ(q.quads, 2);
+  EXPECT_NEAR(q.min, 1.0, 1e-15);
+  EXPECT_TRUE(std::isnan(q.face_min[2]));
+  m.vertices[5] = m.vertices[4];  // collapsed edge
+  q = quad_quality(m);
+  EXPECT_EQ(q.min, 0.0);
+}
+
+}  // namespace
+}  // namespace sketchlift
