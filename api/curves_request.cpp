@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "api/errors.h"
+#include "api/obj_polylines.h"
 #include "core/errors.h"
 
 namespace sketchlift::api {
@@ -137,11 +138,12 @@ json parse_json(std::string_view body) {
                          return true;
                        });
   } catch (const json::parse_error& e) {
-    // e.byte is the 1-based offset of the last byte read.
+    // e.byte counts bytes read (1-based position of the offending byte; size + 1 at the end).
     std::string what = e.what();
     const auto colon = what.find(": ");
     const auto reason = colon == std::string::npos ? what : what.substr(colon + 2);
-    throw ParseError("", "malformed JSON at byte " + std::to_string(e.byte) + ": " + reason);
+    const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
+    throw ParseError("", "malformed JSON at byte offset " + std::to_string(offset) + ": " + reason);
   } catch (const json::out_of_range& e) {
     // Thrown for numbers outside the range of a double (e.g. 1e400).
     throw InvalidInput(tracker.failing_pointer(),
@@ -371,6 +373,23 @@ CurvesRequest parse_curves_request(std::string_view body, const Limits& limits) 
   if (doc.contains("options")) read_options(doc["options"], request, problems);
   problems.throw_if_any();
   return request;
+}
+
+CurvesRequest parse_curves_obj(std::string_view body, const Limits& limits) {
+  ObjPolylines obj = read_obj_polylines(body, limits);
+  if (obj.chains.empty())
+    throw InvalidInput("", "the OBJ body has no polylines (l records)");
+  CurvesRequest request;
+  request.network.curves.reserve(obj.chains.size());
+  for (std::size_t i = 0; i < obj.chains.size(); ++i)
+    request.network.curves.push_back({std::to_string(i), std::move(obj.chains[i])});
+  return request;
+}
+
+CurvesRequest parse_curves_body(std::string_view body, std::string_view content_type,
+                                const Limits& limits) {
+  return curves_body_kind(content_type) == CurvesBodyKind::obj ? parse_curves_obj(body, limits)
+                                                               : parse_curves_request(body, limits);
 }
 
 }  // namespace sketchlift::api

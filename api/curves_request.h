@@ -35,4 +35,13 @@ CurvesBodyKind curves_body_kind(std::string_view content_type);
 /// TooLarge at the array that overflows.
 CurvesRequest parse_curves_request(std::string_view body, const Limits& limits);
 
+/// A `model/obj` body (api/obj_polylines.h): its chained polylines become the curves, named
+/// by their index ("0", "1", ...); no cycles (they are found) and default options.
+/// Errors as read_obj_polylines; no `l` record at all -> InvalidInput at "".
+CurvesRequest parse_curves_obj(std::string_view body, const Limits& limits);
+
+/// parse_curves_request or parse_curves_obj, by curves_body_kind(content_type).
+CurvesRequest parse_curves_body(std::string_view body, std::string_view content_type,
+                                const Limits& limits);
+
 }  // namespace sketchlift::api

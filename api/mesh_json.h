@@ -12,12 +12,16 @@ namespace sketchlift::api {
 /// 9 digits; 1e-9 relative is far below any sketch's precision). Non-finite x is returned as is.
 double short_number(double x);
 
-/// The shortest text that reads back as short_number(x) ("0.5", "1e-07", "-3"), as
-/// nlohmann::json would print it.
+/// The shortest text that reads back as short_number(x): "0.5", "1e-07", "-3", "0"
+/// (integral values print without a fraction). Used by the OBJ writer.
 std::string format_number(double x);
 
+/// short_number(x) as a JSON value: an integer when it is integral (prints "3", not "3.0"),
+/// else a double (nlohmann prints the shortest round-trip text).
+nlohmann::ordered_json number_json(double x);
+
 /// `{"vertices": [[x,y,z], ...], "faces": [[a,b,c,d], ...]}` (API.md mesh), keys in that
-/// order, coordinates through short_number. Callers may add fields (e.g. "bone", "uv").
+/// order, coordinates through number_json. Callers may add fields (e.g. "bone", "uv").
 nlohmann::ordered_json mesh_json(const PolyMesh& mesh);
 
 }  // namespace sketchlift::api

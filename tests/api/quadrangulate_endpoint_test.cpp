@@ -1,0 +1,127 @@
+#include "api/quadrangulate_endpoint.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "api/errors.h"
+#include "core/errors.h"
+
+namespace sketchlift::api {
+namespace {
+
+/// A unit square of four curves, sampled every 0.05.
+std::string square_request(bool with_cycles) {
+  auto side = [](const char* id, double x0, double y0, double x1, double y1) {
+    std::string pts;
+    for (int i = 0; i <= 20; ++i) {
+      const double t = i / 20.0;
+      pts += (i ? "," : "") + std::string("[") + std::to_string(x0 + t * (x1 - x0)) + "," +
+             std::to_string(y0 + t * (y1 - y0)) + ",0]";
+    }
+    return std::string("{\"id\":\"") + id + "\",\"points\":[" + pts + "]}";
+  };
+  std::string body = "{\"curves\":[" + side("bottom", 0, 0, 1, 0) + "," + side("right", 1, 0, 1, 1) +
+                     "," + side("top", 0, 1, 1, 1) + "," + side("left", 0, 1, 0, 0) + "]";
+  if (with_cycles) body += ",\"cycles\":[[\"bottom\",\"right\",\"-top\",\"left\"]]";
+  body += ",\"options\":{\"edge_length\":0.1}}";
+  return body;
+}
+
+void expect_one_square_patch(const std::string& body) {
+  const auto j = nlohmann::json::parse(body);
+  EXPECT_EQ(j["stats"]["cycles"], 1);
+  EXPECT_EQ(j["stats"]["patches"], 1);
+  ASSERT_EQ(j["patches"].size(), 1u);
+  const int nu = j["patches"][0]["grid"][0], nv = j["patches"][0]["grid"][1];
+  EXPECT_EQ(j["stats"]["quads"].get<int>(), nu * nv);
+  EXPECT_EQ(j["stats"]["vertices"].get<int>(), (nu + 1) * (nv + 1));
+  EXPECT_EQ(j["mesh"]["faces"].size(), static_cast<std::size_t>(nu * nv));
+  EXPECT_EQ(j["mesh"]["vertices"].size(), static_cast<std::size_t>((nu + 1) * (nv + 1)));
+  EXPECT_EQ(nu, 10);
+  EXPECT_EQ(nv, 10);
+  EXPECT_TRUE(j["stats"]["watertight"].get<bool>());
+  ASSERT_EQ(j["cycles"].size(), 1u);
+  EXPECT_EQ(j["cycles"][0]["curves"].size(), 4u);
+  EXPECT_EQ(j["cycles"][0]["segments"], 4);
+}
+
+TEST(QuadrangulateEndpoint, SquareWithGivenCycle) {
+  const Encoded out = quadrangulate_endpoint(square_request(true), "application/json", {});
+  EXPECT_EQ(out.content_type, "application/json");
+  expect_one_square_patch(out.body);
+  const auto j = nlohmann::json::parse(out.body);
+  EXPECT_EQ(j["cycles"][0]["curves"],
+            nlohmann::json::parse(R"(["bottom","right","-top","left"])"));
+}
+
+TEST(QuadrangulateEndpoint, SquareWithCyclesFound) {
+  const Encoded out = quadrangulate_endpoint(square_request(false), "application/json", {});
+  expect_one_square_patch(out.body);
+}
+
+TEST(QuadrangulateEndpoint, SameRequestSameBytesExceptSolveTime) {
+  auto strip = [](std::string body) {
+    auto j = nlohmann::json::parse(body);
+    j["stats"].erase("solve_ms");
+    return j.dump();
+  };
+  const auto a = quadrangulate_endpoint(square_request(true), "application/json", {}).body;
+  const auto b = quadrangulate_endpoint(square_request(true), "application/json", {}).body;
+  EXPECT_EQ(strip(a), strip(b));
+}
+
+TEST(QuadrangulateEndpoint, ObjOutputKeepsQuads) {
+  RequestContext ctx;
+  ctx.format = OutputFormat::obj;
+  const Encoded out = quadrangulate_endpoint(square_request(true), "application/json", ctx);
+  EXPECT_EQ(out.content_type, "model/obj");
+  std::size_t v = 0, f = 0, pos = 0;
+  while (pos < out.body.size()) {
+    const auto nl = out.body.find('\n', pos);
+    const std::string line = out.body.substr(pos, nl - pos);
+    if (line.rfind("v ", 0) == 0) ++v;
+    if (line.rfind("f ", 0) == 0) {
+      ++f;
+      EXPECT_EQ(std::count(line.begin(), line.end(), ' '), 4) << line;
+    }
+    pos = nl + 1;
+  }
+  EXPECT_EQ(v, 121u);
+  EXPECT_EQ(f, 100u);
+}
+
+TEST(QuadrangulateEndpoint, GlbOutputIsAGlbContainer) {
+  RequestContext ctx;
+  ctx.format = OutputFormat::glb;
+  const Encoded out = quadrangulate_endpoint(square_request(true), "application/json", ctx);
+  EXPECT_EQ(out.content_type, "model/gltf-binary");
+  ASSERT_GE(out.body.size(), 12u);
+  EXPECT_EQ(out.body.substr(0, 4), "glTF");
+}
+
+TEST(QuadrangulateEndpoint, BadInputPropagatesTypedErrors) {
+  EXPECT_THROW(quadrangulate_endpoint("{", "application/json", {}), ParseError);
+  EXPECT_THROW(quadrangulate_endpoint(square_request(true), "text/csv", {}), UnsupportedMediaType);
+  try {
+    // Two parallel lines never close a cycle: core's find_cycles says so at /curves.
+    quadrangulate_endpoint(R"({"curves":[{"points":[[0,0,0],[1,0,0]]},{"points":[[0,1,0],[1,1,0]]}]})",
+                           "application/json", {});
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    ASSERT_FALSE(e.where().empty());
+    EXPECT_EQ(e.where()[0].pointer, "/curves");
+  }
+}
+
+TEST(QuadrangulateEndpoint, ObjBodyOfASquare) {
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nl 1 2\nl 2 3\nl 3 4\nl 4 1\n";
+  const Encoded out = quadrangulate_endpoint(obj, "model/obj", {});
+  const auto j = nlohmann::json::parse(out.body);
+  EXPECT_EQ(j["stats"]["cycles"], 1);
+  EXPECT_GT(j["stats"]["quads"].get<int>(), 0);
+}
+
+}  // namespace
+}  // namespace sketchlift::api
