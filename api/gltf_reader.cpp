@@ -101,6 +101,24 @@ void check_uris(const nlohmann::json& doc, const Locator& loc) {
   }
 }
 
+/// Rejects required extensions that change how geometry is stored (Draco, meshopt, ...):
+/// reading such a file without them would give a silently wrong rig. Extensions that only
+/// touch materials, textures or lights are harmless to a rig and accepted.
+void check_required_extensions(const nlohmann::json& doc, const Locator& loc) {
+  const auto it = doc.find("extensionsRequired");
+  if (it == doc.end()) return;
+  if (!it->is_array()) loc.invalid("/extensionsRequired", "must be an array");
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const auto& name = (*it)[i];
+    if (!name.is_string()) loc.invalid(at("/extensionsRequired", i), "must be a string");
+    const auto& text = name.get_ref<const std::string&>();
+    const bool harmless = starts_with(text, "KHR_materials_") || text == "KHR_texture_transform" ||
+                          text == "KHR_texture_basisu" || text == "EXT_texture_webp" ||
+                          text == "KHR_lights_punctual";
+    if (!harmless) loc.invalid(at("/extensionsRequired", i), "required extension " + text + " is not supported");
+  }
+}
+
 /// Loads the checked document with tinygltf (images dropped: never decoded, never needed).
 tinygltf::Model load_model(nlohmann::json doc, std::string_view bin, bool is_glb,
                            const Locator& loc) {
@@ -727,6 +745,7 @@ GltfRigNodes read_rig_nodes(std::string_view bytes, bool is_glb, const Limits& l
   }
   if (!doc.is_object()) loc.invalid("", "a glTF document must be a JSON object");
   check_uris(doc, loc);
+  check_required_extensions(doc, loc);
   const tinygltf::Model model = load_model(std::move(doc), bin, is_glb, loc);
   return build_rig(model, limits, loc);
 }

@@ -358,6 +358,16 @@ TEST(GltfReader, AttributeCountMismatchIsInvalid) {
                              "differs from the POSITION count 96");
 }
 
+TEST(GltfReader, GeometryCompressionExtensionsAreUnsupported) {
+  json doc = glb_to_gltf(rig_bytes("RiggedSimple"));
+  doc["extensionsUsed"] = {"KHR_materials_unlit", "KHR_draco_mesh_compression"};
+  doc["extensionsRequired"] = {"KHR_materials_unlit", "KHR_draco_mesh_compression"};
+  expect_error<InvalidInput>([&] { read_rig_gltf_json(doc.dump(), Limits{}); }, "/rig/gltf/extensionsRequired/1",
+                             "KHR_draco_mesh_compression is not supported");
+  doc["extensionsRequired"] = {"KHR_materials_unlit"};
+  EXPECT_EQ(read_rig_gltf_json(doc.dump(), Limits{}).joints.size(), 2u);
+}
+
 TEST(GltfReader, NulPaddedJsonChunkIsAccepted) {
   const std::string original = rig_bytes("RiggedSimple");
   const GlbChunks chunks = split_glb(original);
