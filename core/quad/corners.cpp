@@ -81,9 +81,24 @@ Corners find_corners(const Polyline3& loop, const std::vector<int>& joins,
   for (int j : joins) {
     if (j >= 0 && static_cast<size_t>(j) < n) is_join[static_cast<size_t>(j)] = 1;
   }
+  // Arc positions of the joins, so a join's window never reaches past half of either curve
+  // meeting there (a thin cycle's short curves are shorter than the loop-relative window).
+  std::vector<double> join_arc;
+  for (size_t k = 0; k < n; ++k) {
+    if (is_join[k]) join_arc.push_back(la.arc[k]);
+  }
+  auto local_join_window = [&](double s) {
+    if (join_arc.size() < 2) return join_window;
+    const auto it = std::lower_bound(join_arc.begin(), join_arc.end(), s);
+    const size_t i = static_cast<size_t>(it - join_arc.begin());
+    const double prev = join_arc[(i + join_arc.size() - 1) % join_arc.size()];
+    const double next = join_arc[(i + 1) % join_arc.size()];
+    const double back = std::fmod(s - prev + len, len), ahead = std::fmod(next - s + len, len);
+    return std::min(join_window, 0.5 * std::min(back > 0 ? back : len, ahead > 0 ? ahead : len));
+  };
   for (size_t k = 0; k < n; ++k) {
     if (is_join[k]) {
-      const double t = turn_at(la, k, join_window);
+      const double t = turn_at(la, k, local_join_window(la.arc[k]));
       if (t > options.angle_threshold_deg) {
         candidates.push_back({static_cast<int>(k), true, t});
         continue;
@@ -102,7 +117,10 @@ Corners find_corners(const Polyline3& loop, const std::vector<int>& joins,
     const double s = la.arc[static_cast<size_t>(c.sample)];
     bool suppressed = false;
     for (const Candidate& k : kept) {
-      if (cyclic_distance(s, la.arc[static_cast<size_t>(k.sample)], len) < window) {
+      // Two turning joins are two curve ends: both kept unless closer than half the join
+      // window; anything else is suppressed within the full window.
+      const double radius = (c.join && k.join) ? 0.5 * join_window : window;
+      if (cyclic_distance(s, la.arc[static_cast<size_t>(k.sample)], len) < radius) {
         suppressed = true;
         break;
       }

@@ -17,8 +17,10 @@ struct CornerOptions {
   /// loop's length. Wide enough to average out sketching noise, narrow enough to separate
   /// corners: two corners closer than this are merged (non-maximum suppression).
   double window = 0.02;
-  /// Window at curve joins, as a fraction of `window`: joins are where designers put corners,
-  /// so they are tested with a tighter window and win over nearby non-join candidates.
+  /// Window at curve joins, as a fraction of `window` (and at most half of either curve
+  /// meeting there): joins are where designers put corners, so they are tested with a tighter
+  /// window, win over nearby non-join candidates, and two turning joins suppress each other
+  /// only within half of this (so thin cycles keep both corners of a short side).
   double join_window = 0.25;
 };
 

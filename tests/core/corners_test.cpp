@@ -75,6 +75,14 @@ TEST(Corners, SmoothJoinIsNotACornerButATurningJoinIs) {
   EXPECT_EQ(c.samples[1], 200);
 }
 
+TEST(Corners, ThinRectangleOfFourCurvesKeepsAllFourCorners) {
+  // 100 x 1: the loop-relative window (4.04) is longer than the short sides; the joins
+  // still give the four corners.
+  const Polyline3 loop = polygon({{0, 0, 0}, {100, 0, 0}, {100, 1, 0}, {0, 1, 0}}, 50, 0);
+  const Corners c = find_corners(loop, {0, 50, 100, 150}, CornerOptions{});
+  EXPECT_EQ(c.samples, (std::vector<int>{0, 50, 100, 150}));
+}
+
 TEST(Corners, TurningAngleOfASquareCornerIsNinety) {
   const Polyline3 loop = polygon({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, 10, 0);
   const std::vector<double> t = turning_angles(loop, 0.05);

@@ -102,6 +102,19 @@ TEST(Quadrangulate, UnitSquareFromFourCurves) {
   EXPECT_EQ(q.irregular_vertices, 0);
 }
 
+TEST(Quadrangulate, ThinRectangleIsStillFourSided) {
+  // 100 x 1 from four curves: default h = diag / 50 = 2.0001, so 50 x 1 quads.
+  CurveNetwork n;
+  n.curves = {{"b", line({0, 0, 0}, {100, 0, 0}, 101)}, {"r", line({100, 0, 0}, {100, 1, 0}, 3)},
+              {"t", line({100, 1, 0}, {0, 1, 0}, 101)}, {"l", line({0, 1, 0}, {0, 0, 0}, 3)}};
+  n.cycles = {{{0, false}, {1, false}, {2, false}, {3, false}}};
+  const Quadrangulation q = quadrangulate(n, {}, Deadline::never());
+  ASSERT_EQ(q.patches.size(), 1u);
+  EXPECT_EQ(q.patches[0].grid, (std::array<int, 2>{50, 1}));
+  EXPECT_TRUE(q.watertight);
+  EXPECT_NEAR(q.min_scaled_jacobian, 1.0, 1e-9);
+}
+
 TEST(Quadrangulate, DefaultEdgeLengthIsOneFiftiethOfTheDiagonal) {
   const Quadrangulation q = quadrangulate(unit_square(), {}, Deadline::never());
   // h = sqrt(2)/50 = 0.02828: round(1 / h) = 35 intervals per side.
