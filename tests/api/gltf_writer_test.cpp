@@ -11,6 +11,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 #include "api/errors.h"
 #include "api/gltf_reader.h"
@@ -48,7 +49,7 @@ Validation validate(const std::string& bytes, const std::string& file_name) {
     result.output = "node not found on PATH";
     return result;
   }
-  const std::string path = ::testing::TempDir() + "/" + file_name;
+  const std::string path = ::testing::TempDir() + "/sketchlift_" + std::to_string(getpid()) + "_" + file_name;
   std::ofstream(path, std::ios::binary) << bytes;
   const std::string command =
       node + " " + std::string(SKETCHLIFT_SOURCE_DIR) + "/tools/validate-gltf.mjs " + path + " 2>&1";
@@ -59,6 +60,7 @@ Validation validate(const std::string& bytes, const std::string& file_name) {
   while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) result.output.append(buf, n);
   const int raw = pclose(pipe);
   result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::remove(path.c_str());
   return result;
 }
 
