@@ -11,3 +11,11 @@ target_compile_definitions(sketchlift_server PUBLIC
   SKETCHLIFT_OPENAPI_PATH="${PROJECT_SOURCE_DIR}/openapi.yaml")
 add_executable(sketchlift main.cpp)
 target_link_libraries(sketchlift PRIVATE sketchlift_server)
+
+# tests/server/cli_test runs the binary: make it build first (tests/ is added after server/).
+function(sketchlift_cli_test_depends_on_binary)
+  if(TARGET cli_test)
+    add_dependencies(cli_test sketchlift)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL sketchlift_cli_test_depends_on_binary)

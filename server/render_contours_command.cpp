@@ -54,7 +54,7 @@ int run(const RenderContoursJob& job) {
     options.contours.chains.min_length = job.min_length;
     const api::ContourRender r = api::render_contours(rig, pose, options);
     std::filesystem::path svg = job.output.empty()
-                                    ? std::filesystem::path(job.rig).stem().string() + ".svg"
+                                    ? std::filesystem::path(std::filesystem::path(job.rig).stem().string() + ".svg")
                                     : std::filesystem::path(job.output);
     std::filesystem::path json = job.skeleton.empty()
                                      ? std::filesystem::path(svg).replace_extension(".json")

@@ -1,0 +1,400 @@
+#include "server/app.h"
+
+// Eigen must precede httplib.h: httplib leaks a `_res` macro that breaks Eigen headers.
+#include <Eigen/Core>
+#include <httplib.h>
+#undef _res
+
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "api/errors.h"
+#include "server/access_policy.h"
+#include "server/admission.h"
+#include "server/metrics.h"
+#include "server/problem.h"
+#include "server/request_id.h"
+
+namespace sketchlift::server {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr std::string_view kProblemType = "application/problem+json";
+constexpr std::string_view kOtherRoute = "other";
+
+/// What the pre-routing step learnt about the request being served on this thread.
+/// httplib serves one request at a time per worker thread, from pre-routing to logger,
+/// so a thread_local carries it to the handler, the error handler and the logger.
+struct RequestState {
+  const httplib::Request* request = nullptr;
+  std::string id;
+  std::string route{kOtherRoute};
+  Clock::time_point start{};
+  std::size_t bytes_in = 0;  ///< body bytes read by a POST route (httplib leaves req.body empty)
+};
+thread_local RequestState t_state;
+
+/// Route spec: which methods a path answers (HEAD goes with GET) and whether it is
+/// open without a bearer token (the probes and metrics, for orchestrators and scrapers).
+struct Route {
+  std::string methods;  ///< "GET, HEAD" or "POST"
+  bool public_route = false;
+};
+
+bool has_body(const httplib::Request& req) {
+  return req.get_header_value("Transfer-Encoding").find("chunked") != std::string::npos ||
+         req.get_header_value<uint64_t>("Content-Length") > 0;
+}
+
+std::string utc_now() {
+  const auto now = std::chrono::system_clock::now();
+  const auto t = std::chrono::system_clock::to_time_t(now);
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()) % 1000;
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[40];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+  char out[48];
+  std::snprintf(out, sizeof out, "%s.%03dZ", buf, static_cast<int>(ms.count()));
+  return out;
+}
+
+/// The exception that a transport-level status stands for (httplib answers some requests
+/// itself: unparseable request line, over-limit chunked body, no handler).
+std::exception_ptr transport_error(int status) {
+  switch (status) {
+    case 400: return std::make_exception_ptr(api::ParseError("", "the HTTP request could not be parsed"));
+    case 404: return std::make_exception_ptr(NotFound("no such route"));
+    case 413:
+      return std::make_exception_ptr(api::TooLarge("", "the request body is over the size limit"));
+    default: break;
+  }
+  return std::make_exception_ptr(std::runtime_error("httplib status " + std::to_string(status)));
+}
+
+}  // namespace
+
+struct App::Impl {
+  Impl(Settings s, EndpointTable e)
+      : settings(std::move(s)),
+        endpoints(std::move(e)),
+        admission(settings.effective_max_concurrent(), settings.queue_size),
+        cors(split_origins(settings.cors_origins)),
+        log(std::make_shared<spdlog::logger>("sketchlift",
+                                             std::make_shared<spdlog::sinks::stderr_sink_mt>())) {
+    log->set_pattern("%v");
+    log->set_level(spdlog::level::from_str(settings.log_level));
+    routes["/livez"] = {"GET, HEAD", true};
+    routes["/readyz"] = {"GET, HEAD", true};
+    routes["/metrics"] = {"GET, HEAD", true};
+    routes["/openapi.yaml"] = {"GET, HEAD", false};
+    for (const auto& [path, endpoint] : endpoints) routes[path] = {"POST", false};
+    configure();
+  }
+
+  void configure();
+  httplib::Server::HandlerResponse pre_routing(const httplib::Request& req, httplib::Response& res);
+  void answer_problem(httplib::Response& res, std::exception_ptr error);
+  void serve_endpoint(const Endpoint& endpoint, const std::string& body, const httplib::Request& req,
+                      httplib::Response& res);
+  void log_request(const httplib::Request& req, const httplib::Response& res);
+  void set_cors_headers(const httplib::Request& req, httplib::Response& res) const;
+
+  /// The request id of `req`: the one pre-routing chose, or (when httplib answered before
+  /// pre-routing ran) a fresh one, stored in the state and the response.
+  const std::string& ensure_state(const httplib::Request& req, httplib::Response& res) {
+    if (t_state.request != &req) {
+      t_state = RequestState{&req, request_id_for(req.get_header_value("X-Request-Id")),
+                             std::string(kOtherRoute), Clock::now()};
+    }
+    res.set_header("X-Request-Id", t_state.id);
+    return t_state.id;
+  }
+
+  Settings settings;
+  EndpointTable endpoints;
+  std::map<std::string, Route, std::less<>> routes;
+  Admission admission;
+  CorsPolicy cors;
+  Metrics metrics;
+  std::shared_ptr<spdlog::logger> log;
+  httplib::Server http;
+  std::atomic<bool> draining{false};
+  std::atomic<bool> cancel{false};
+};
+
+void App::Impl::configure() {
+  const std::size_t threads = settings.effective_threads();
+  http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+  http.set_payload_max_length(settings.body_limit);
+  const auto micros = [](double seconds) {
+    return std::chrono::microseconds(static_cast<long long>(seconds * 1e6));
+  };
+  http.set_read_timeout(micros(settings.read_timeout_seconds));
+  http.set_write_timeout(micros(settings.write_timeout_seconds));
+  http.set_keep_alive_timeout(settings.keep_alive_seconds);
+  http.set_keep_alive_max_count(settings.keep_alive_max_requests);
+
+  http.set_pre_routing_handler(
+      [this](const httplib::Request& req, httplib::Response& res) { return pre_routing(req, res); });
+
+  http.Get("/livez", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content("{\"status\":\"alive\"}", "application/json");
+  });
+  http.Get("/readyz", [this](const httplib::Request&, httplib::Response& res) {
+    if (draining) {
+      answer_problem(res, std::make_exception_ptr(Overloaded("the server is shutting down")));
+      return;
+    }
+    res.set_content("{\"status\":\"ready\"}", "application/json");
+  });
+  http.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
+    res.set_content(metrics.render(admission.running(), admission.waiting()),
+                    "text/plain; version=0.0.4; charset=utf-8");
+  });
+  http.Get("/openapi.yaml", [this](const httplib::Request&, httplib::Response& res) {
+    std::ifstream file(settings.effective_openapi_path(), std::ios::binary);
+    if (!file) {
+      answer_problem(res, std::make_exception_ptr(NotFound("the OpenAPI document is not installed")));
+      return;
+    }
+    std::ostringstream text;
+    text << file.rdbuf();
+    res.set_content(text.str(), "application/yaml");
+  });
+  for (const auto& [path, endpoint] : endpoints) {
+    // Read the body ourselves: httplib 0.11.4 enforces its payload limit only when a
+    // Content-Length is given (checked in pre_routing too), not for chunked bodies.
+    http.Post(path, [this, &endpoint = endpoint](const httplib::Request& req, httplib::Response& res,
+                                                  const httplib::ContentReader& read) {
+      // Past the limit the rest is read and dropped (up to as much again, at least 1 MiB)
+      // so that the client, still sending, gets to read the 413.
+      std::string body;
+      bool over = false;
+      std::size_t dropped = 0;
+      const std::size_t max_dropped = std::max<std::size_t>(settings.body_limit, 1u << 20);
+      read([&](const char* data, std::size_t length) {
+        if (!over && body.size() + length <= settings.body_limit) {
+          body.append(data, length);
+          return true;
+        }
+        over = true;
+        dropped += length;
+        return dropped <= max_dropped;
+      });
+      t_state.bytes_in = body.size();
+      if (over) {
+        res.set_header("Connection", "close");
+        answer_problem(res, std::make_exception_ptr(api::TooLarge(
+                                "", "the request body is over the limit of " +
+                                        std::to_string(settings.body_limit) + " bytes")));
+        return;
+      }
+      serve_endpoint(endpoint, body, req, res);
+    });
+  }
+
+  // httplib calls the error handler for every status >= 400, also for the problems we
+  // wrote ourselves; only fill in the ones httplib produced with an empty body.
+  http.set_error_handler(httplib::Server::HandlerWithResponse(
+      [this](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    ensure_state(req, res);
+    set_cors_headers(req, res);
+    const int status = res.status;
+    answer_problem(res, transport_error(status));
+    if (status >= 400 && status != res.status && res.status == 500) res.status = status;
+    return httplib::Server::HandlerResponse::Handled;
+  }));
+  http.set_exception_handler(
+      [this](const httplib::Request& req, httplib::Response& res, std::exception_ptr error) {
+        ensure_state(req, res);
+        answer_problem(res, error);
+      });
+  http.set_logger(
+      [this](const httplib::Request& req, const httplib::Response& res) { log_request(req, res); });
+}
+
+void App::Impl::set_cors_headers(const httplib::Request& req, httplib::Response& res) const {
+  if (!cors.enabled() || !req.has_header("Origin")) return;
+  const auto allowed = cors.allow_origin(req.get_header_value("Origin"));
+  if (allowed.empty()) return;
+  res.set_header("Access-Control-Allow-Origin", allowed);
+  if (allowed != "*") res.set_header("Vary", "Origin");
+  res.set_header("Access-Control-Expose-Headers", "X-Request-Id, Retry-After");
+}
+
+httplib::Server::HandlerResponse App::Impl::pre_routing(const httplib::Request& req,
+                                                        httplib::Response& res) {
+  using HR = httplib::Server::HandlerResponse;
+  t_state = RequestState{&req, request_id_for(req.get_header_value("X-Request-Id")),
+                         std::string(kOtherRoute), Clock::now()};
+  res.set_header("X-Request-Id", t_state.id);
+  set_cors_headers(req, res);
+
+  const auto route = routes.find(req.path);
+  // Answering before the body is read leaves it on the socket: close the connection.
+  const auto reject = [&](std::exception_ptr error) {
+    if (has_body(req)) res.set_header("Connection", "close");
+    answer_problem(res, error);
+    return HR::Handled;
+  };
+  if (route == routes.end()) return reject(std::make_exception_ptr(NotFound("no route " + req.path)));
+  t_state.route = route->first;
+
+  if (req.method == "OPTIONS") {  // CORS preflight or a plain capability probe; no auth
+    res.status = 204;
+    res.set_header("Allow", route->second.methods + ", OPTIONS");
+    if (res.has_header("Access-Control-Allow-Origin")) {
+      res.set_header("Access-Control-Allow-Methods", route->second.methods + ", OPTIONS");
+      res.set_header("Access-Control-Allow-Headers",
+                     "Authorization, Content-Type, Accept, X-Request-Id");
+      res.set_header("Access-Control-Max-Age", "600");
+    }
+    return HR::Handled;
+  }
+  const bool method_ok = route->second.methods == "POST"
+                             ? req.method == "POST"
+                             : (req.method == "GET" || req.method == "HEAD");
+  if (!method_ok) {
+    res.set_header("Allow", route->second.methods + ", OPTIONS");
+    return reject(std::make_exception_ptr(
+        MethodNotAllowed(req.method + " is not allowed on " + route->first + "; use " +
+                         route->second.methods)));
+  }
+  if (!route->second.public_route &&
+      !bearer_authorized(settings.api_key, req.get_header_value("Authorization"))) {
+    res.set_header("WWW-Authenticate", "Bearer realm=\"sketchlift\"");
+    return reject(std::make_exception_ptr(
+        Unauthorized("this server requires an 'Authorization: Bearer <api key>' header")));
+  }
+  if (req.get_header_value<uint64_t>("Content-Length") > settings.body_limit) {
+    return reject(std::make_exception_ptr(api::TooLarge(
+        "", "the request body has " + req.get_header_value("Content-Length") +
+                " bytes; the limit is " + std::to_string(settings.body_limit))));
+  }
+  return HR::Unhandled;
+}
+
+void App::Impl::answer_problem(httplib::Response& res, std::exception_ptr error) {
+  const Problem problem = problem_from_exception(error);
+  const std::string& id = t_state.id;
+  if (problem.internal) {
+    nlohmann::ordered_json line{{"time", utc_now()},
+                                {"level", "error"},
+                                {"request_id", id},
+                                {"message", describe_exception(error)}};
+    log->error(line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  }
+  res.status = problem.status;
+  if (problem.retry_after) res.set_header("Retry-After", std::to_string(settings.retry_after_seconds));
+  res.set_content(problem_json(problem, id), std::string(kProblemType));
+}
+
+void App::Impl::serve_endpoint(const Endpoint& endpoint, const std::string& body,
+                               const httplib::Request& req, httplib::Response& res) {
+  try {
+    if (draining) throw Overloaded("the server is shutting down; retry on another instance");
+    api::RequestContext context;
+    std::optional<std::string_view> format;
+    const std::string format_param = req.get_param_value("format");
+    if (req.has_param("format")) format = format_param;
+    context.format = api::negotiate_format(format, req.get_header_value("Accept"));
+    if (req.has_param("diagnostics")) {
+      if (req.get_param_value("diagnostics") != "svg")
+        throw InvalidInput("/diagnostics", "diagnostics must be \"svg\"");
+      context.diagnostics_svg = true;
+    }
+    context.default_max_seconds = settings.default_deadline_seconds;
+    context.max_seconds_cap = settings.max_deadline_seconds;
+    context.cancel = &cancel;
+    context.on_stage = [this](std::string_view stage, double seconds) {
+      metrics.add_stage_seconds(stage, seconds);
+    };
+    // A queued request waits at most one default deadline for a slot.
+    const auto wait = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(settings.default_deadline_seconds));
+    auto slot = admission.enter(wait);
+    if (!slot) {
+      throw Overloaded(draining ? "the server is shutting down; retry on another instance"
+                                : "every solver slot is busy and the wait queue is full; retry later");
+    }
+    api::Encoded out = endpoint(body, req.get_header_value("Content-Type"), context);
+    res.status = 200;
+    res.set_content(std::move(out.body), out.content_type);
+  } catch (...) {
+    answer_problem(res, std::current_exception());
+  }
+}
+
+void App::Impl::log_request(const httplib::Request& req, const httplib::Response& res) {
+  const bool known = t_state.request == &req;
+  const double seconds =
+      known ? std::chrono::duration<double>(Clock::now() - t_state.start).count() : 0.0;
+  const std::string route = known ? t_state.route : std::string(kOtherRoute);
+  metrics.record_request(route, res.status, seconds);
+  if (log->should_log(spdlog::level::info)) {
+    nlohmann::ordered_json line{{"time", utc_now()},
+                                {"level", "info"},
+                                {"request_id", res.get_header_value("X-Request-Id")},
+                                {"method", req.method},
+                                {"route", route},
+                                {"path", req.path},
+                                {"status", res.status},
+                                {"ms", std::round(seconds * 1e4) / 10},
+                                {"bytes_in", known ? std::max(t_state.bytes_in, req.body.size()) : req.body.size()},
+                                {"bytes_out", res.body.size()},
+                                {"remote_addr", req.remote_addr}};
+    log->info(line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  }
+  t_state = RequestState{};
+}
+
+App::App(Settings settings, EndpointTable endpoints)
+    : impl_(std::make_unique<Impl>(std::move(settings), std::move(endpoints))) {}
+
+App::~App() = default;
+
+int App::bind() {
+  if (impl_->settings.port == 0) return impl_->http.bind_to_any_port(impl_->settings.host);
+  return impl_->http.bind_to_port(impl_->settings.host, impl_->settings.port)
+             ? impl_->settings.port
+             : -1;
+}
+
+bool App::listen() { return impl_->http.listen_after_bind(); }
+
+void App::begin_drain() {
+  impl_->draining = true;
+  impl_->admission.close();
+}
+
+void App::shutdown() {
+  begin_drain();
+  const auto grace = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(impl_->settings.drain_grace_seconds));
+  if (!impl_->admission.wait_idle(grace)) {
+    impl_->log->warn(nlohmann::json{{"time", utc_now()},
+                                    {"level", "warn"},
+                                    {"message", "drain grace over; cancelling running solves"}}
+                         .dump());
+    impl_->cancel = true;
+    impl_->admission.wait_idle(std::chrono::seconds(60));
+  }
+  impl_->http.stop();
+}
+
+const Metrics& App::metrics() const { return impl_->metrics; }
+
+}  // namespace sketchlift::server

@@ -1,0 +1,93 @@
+#include "server/settings.h"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <thread>
+
+namespace sketchlift::server {
+
+std::size_t Settings::effective_max_concurrent() const {
+  if (max_concurrent_solves > 0) return max_concurrent_solves;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+std::size_t Settings::effective_threads() const {
+  if (threads > 0) return threads;
+  return std::max<std::size_t>(8, effective_max_concurrent() + queue_size + 4);
+}
+
+std::string Settings::effective_openapi_path() const {
+  if (!openapi_path.empty()) return openapi_path;
+#ifdef SKETCHLIFT_OPENAPI_PATH
+  return SKETCHLIFT_OPENAPI_PATH;
+#else
+  return "openapi.yaml";
+#endif
+}
+
+void add_settings_options(CLI::App& cmd, Settings& s) {
+  const auto positive = CLI::PositiveNumber;
+  cmd.add_option("--host", s.host, "address to listen on")
+      ->envname("SKETCHLIFT_HOST")->capture_default_str();
+  cmd.add_option("--port", s.port, "TCP port (0: any free port)")
+      ->envname("SKETCHLIFT_PORT")->check(CLI::Range(0, 65535))->capture_default_str();
+  cmd.add_option("--threads", s.threads, "HTTP worker threads (0: derived from solves + queue)")
+      ->envname("SKETCHLIFT_THREADS")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd.add_option("--max-concurrent-solves", s.max_concurrent_solves,
+                 "solves running at once (0: hardware cores)")
+      ->envname("SKETCHLIFT_MAX_CONCURRENT_SOLVES")->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd.add_option("--queue-size", s.queue_size, "solves waiting for a slot before 503")
+      ->envname("SKETCHLIFT_QUEUE_SIZE")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd.add_option("--body-limit", s.body_limit, "largest request body in bytes")
+      ->envname("SKETCHLIFT_BODY_LIMIT")->check(positive)->capture_default_str();
+  cmd.add_option("--deadline", s.default_deadline_seconds,
+                 "compute deadline per request in seconds (options.max_seconds may lower it)")
+      ->envname("SKETCHLIFT_DEADLINE")->check(positive)->capture_default_str();
+  cmd.add_option("--max-deadline", s.max_deadline_seconds,
+                 "largest options.max_seconds honoured, in seconds")
+      ->envname("SKETCHLIFT_MAX_DEADLINE")->check(positive)->capture_default_str();
+  cmd.add_option("--read-timeout", s.read_timeout_seconds, "socket read timeout in seconds")
+      ->envname("SKETCHLIFT_READ_TIMEOUT")->check(positive)->capture_default_str();
+  cmd.add_option("--write-timeout", s.write_timeout_seconds, "socket write timeout in seconds")
+      ->envname("SKETCHLIFT_WRITE_TIMEOUT")->check(positive)->capture_default_str();
+  cmd.add_option("--keep-alive-timeout", s.keep_alive_seconds,
+                 "seconds an idle keep-alive connection is kept")
+      ->envname("SKETCHLIFT_KEEP_ALIVE_TIMEOUT")->check(CLI::Range(0, 3600))
+      ->capture_default_str();
+  cmd.add_option("--keep-alive-max", s.keep_alive_max_requests, "requests per connection")
+      ->envname("SKETCHLIFT_KEEP_ALIVE_MAX")->check(positive)->capture_default_str();
+  cmd.add_option("--drain-grace", s.drain_grace_seconds,
+                 "on SIGTERM, seconds in-flight solves get before they are cancelled")
+      ->envname("SKETCHLIFT_DRAIN_GRACE")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd.add_option("--retry-after", s.retry_after_seconds, "Retry-After seconds on 503")
+      ->envname("SKETCHLIFT_RETRY_AFTER")->check(CLI::Range(0, 3600))->capture_default_str();
+  cmd.add_option("--api-key", s.api_key,
+                 "require 'Authorization: Bearer <key>' (not on /livez /readyz /metrics)")
+      ->envname("SKETCHLIFT_API_KEY");
+  cmd.add_option("--cors-origins", s.cors_origins, "allowed CORS origins, comma-separated, or *")
+      ->envname("SKETCHLIFT_CORS_ORIGINS");
+  cmd.add_option("--log-level", s.log_level, "trace, debug, info, warn, error or off")
+      ->envname("SKETCHLIFT_LOG_LEVEL")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
+      ->capture_default_str();
+  cmd.add_option("--openapi", s.openapi_path, "OpenAPI file served at /openapi.yaml")
+      ->envname("SKETCHLIFT_OPENAPI")->check(CLI::ExistingFile);
+}
+
+std::vector<std::string> split_origins(const std::string& origins) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= origins.size()) {
+    auto end = origins.find(',', start);
+    if (end == std::string::npos) end = origins.size();
+    auto item = origins.substr(start, end - start);
+    const auto first = item.find_first_not_of(" \t");
+    const auto last = item.find_last_not_of(" \t");
+    if (first != std::string::npos) out.push_back(item.substr(first, last - first + 1));
+    start = end + 1;
+  }
+  return out;
+}
+
+}  // namespace sketchlift::server
