@@ -116,6 +116,8 @@ std::vector<SegmentShape> segment_shapes(const ClosedCurve& curve, const Segment
     s.start = s.samples.front();
     s.end = s.samples.back();
     s.length = s1 - s0;
+    s.from = s0;
+    s.to = s1;
     s.centre = Vec3::Zero();
     for (const Vec3& p : s.samples) s.centre += p;
     s.centre /= static_cast<double>(s.samples.size());
@@ -215,17 +217,36 @@ double segment_similarity(const SegmentShape& i, const SegmentShape& j, double d
 
 Eigen::MatrixXd matching_costs(const std::vector<SegmentShape>& shapes,
                                const std::vector<Vec3>& directions, double diameter,
-                               const MatchingCostOptions& options) {
+                               const MatchingCostOptions& options, PairTermCache* cache) {
   const int n = static_cast<int>(shapes.size());
   const double d = diameter > 0 ? diameter : 1;
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
-      const double b = bridge_curvature(shapes[i], directions[i], shapes[j], directions[j]);
-      const double s = segment_similarity(shapes[i], shapes[j], diameter, options);
-      const double dist = (shapes[i].centre - shapes[j].centre).norm() / d;
-      c(i, j) = c(j, i) = options.bridge_weight * b + options.similarity_weight * s +
-                          options.distance_weight * dist;
+      const Vec3& ti = directions[i];
+      const Vec3& tj = directions[j];
+      double b = 0;
+      const std::array<double, 10> bkey{shapes[i].from, shapes[i].to, shapes[j].from, shapes[j].to,
+                                        ti.x(), ti.y(), ti.z(), tj.x(), tj.y(), tj.z()};
+      if (auto hit = cache ? cache->bridge.find(bkey) : decltype(cache->bridge.end()){};
+          cache && hit != cache->bridge.end()) {
+        b = hit->second;
+      } else {
+        b = bridge_curvature(shapes[i], ti, shapes[j], tj);
+        if (cache) cache->bridge.emplace(bkey, b);
+      }
+      double rest = 0;
+      const std::array<double, 4> key{shapes[i].from, shapes[i].to, shapes[j].from, shapes[j].to};
+      if (auto hit = cache ? cache->rest.find(key) : decltype(cache->rest.end()){};
+          cache && hit != cache->rest.end()) {
+        rest = hit->second;
+      } else {
+        const double s = segment_similarity(shapes[i], shapes[j], diameter, options);
+        const double dist = (shapes[i].centre - shapes[j].centre).norm() / d;
+        rest = options.similarity_weight * s + options.distance_weight * dist;
+        if (cache) cache->rest.emplace(key, rest);
+      }
+      c(i, j) = c(j, i) = options.bridge_weight * b + rest;
     }
   return c;
 }

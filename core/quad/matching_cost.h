@@ -1,6 +1,8 @@
 // core/quad/matching_cost.h — the cost of pairing two boundary segments (thesis 3.2.1).
 #pragma once
 #include <Eigen/Core>
+#include <array>
+#include <map>
 #include <vector>
 
 #include "core/quad/closed_curve.h"
@@ -28,6 +30,15 @@ struct SegmentShape {
   Vec3 plane_normal;   ///< unit normal of the best-fit plane of the segment and its neighbours
   Vec3 normal;         ///< n_i: unit, perpendicular to the chord in that plane, pointing inside
   double length = 0;   ///< arc length
+  double from = 0, to = 0;  ///< arc-length interval on the loop (identifies the segment)
+};
+
+/// Memo of the direction-independent part of c_ij (similarity and distance terms) keyed by
+/// the two segments' arc intervals; refinement re-evaluates the same pairs many times.
+/// Bridge curvatures are memoised too, keyed by both intervals and both directions.
+struct PairTermCache {
+  std::map<std::array<double, 4>, double> rest;
+  std::map<std::array<double, 10>, double> bridge;
 };
 
 /// Shapes of every segment. The loop runs counter-clockwise about its vector-area normal,
@@ -70,6 +81,7 @@ double segment_similarity(const SegmentShape& i, const SegmentShape& j, double d
 /// centres over the diameter). Diagonal 0. O(n^2 samples^2).
 Eigen::MatrixXd matching_costs(const std::vector<SegmentShape>& shapes,
                                const std::vector<Vec3>& directions, double diameter,
-                               const MatchingCostOptions& options = {});
+                               const MatchingCostOptions& options = {},
+                               PairTermCache* cache = nullptr);
 
 }  // namespace sketchlift::quad

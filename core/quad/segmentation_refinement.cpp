@@ -12,16 +12,16 @@ namespace sketchlift::quad {
 namespace {
 
 MatchedSegmentation evaluate(const ClosedCurve& curve, const Segmentation& seg, double diameter,
-                             const RefinementOptions& options, int depth) {
+                             const RefinementOptions& options, int depth, PairTermCache* cache) {
   MatchedSegmentation m;
   m.segmentation = seg;
   m.shapes = segment_shapes(curve, seg, options.cost);
   m.directions = initial_bridge_directions(m.shapes, options.cost);
-  m.cost = matching_costs(m.shapes, m.directions, diameter, options.cost);
+  m.cost = matching_costs(m.shapes, m.directions, diameter, options.cost, cache);
   StableMatching sm = stable_matching(m.cost, options.matching);
   for (int round = 0; round < options.direction_updates && !sm.odd_party; ++round) {
     m.directions = update_bridge_directions(m.shapes, m.directions, sm.partner, m.cost, options.cost);
-    m.cost = matching_costs(m.shapes, m.directions, diameter, options.cost);
+    m.cost = matching_costs(m.shapes, m.directions, diameter, options.cost, cache);
     sm = stable_matching(m.cost, options.matching);
   }
   int splittable = 0;
@@ -42,7 +42,7 @@ MatchedSegmentation evaluate(const ClosedCurve& curve, const Segmentation& seg, 
       split = split_segment(split, k, 0.5 * (s0 + s1), curve.length());
       any = true;
     }
-    if (any) return evaluate(curve, split, diameter, options, depth + 1);
+    if (any) return evaluate(curve, split, diameter, options, depth + 1, cache);
   }
   if (sm.odd_party) {
     // Unresolvable here: fall back to index tie-breaking, under which symmetric costs
@@ -68,7 +68,7 @@ bool unlocked(const Segmentation& s, int k) {
 
 MatchedSegmentation match_segmentation(const ClosedCurve& curve, const Segmentation& seg,
                                        double diameter, const RefinementOptions& options) {
-  return evaluate(curve, seg, diameter, options, 0);
+  return evaluate(curve, seg, diameter, options, 0, nullptr);
 }
 
 Refinement refine_segmentation(const ClosedCurve& curve, const Segmentation& initial,
@@ -77,10 +77,11 @@ Refinement refine_segmentation(const ClosedCurve& curve, const Segmentation& ini
   const double diameter = curve.diameter();
   const double min_len = options.min_segment_fraction * len;
   Refinement out;
+  PairTermCache cache;
   auto eval = [&](const Segmentation& s) {
     deadline.check("segmentation");
     ++out.evaluated;
-    return evaluate(curve, s, diameter, options, 0);
+    return evaluate(curve, s, diameter, options, 0, &cache);
   };
 
   MatchedSegmentation cur = eval(initial);
@@ -111,10 +112,19 @@ Refinement refine_segmentation(const ClosedCurve& curve, const Segmentation& ini
     for (int i = 0; i < n; ++i) {
       const int j = cur.partner[i];
       if (j < 0 || !unlocked(cur.segmentation, i)) continue;
+      // The k that want i most (at most `targeted_per_segment` of them, cheapest first).
+      std::vector<int> wanting;
       for (int k = 0; k < n; ++k) {
         if (k == i || k == j) continue;
         const int l = cur.partner[k];
         if (l >= 0 && !(cur.cost(k, i) < cur.cost(k, l))) continue;
+        wanting.push_back(k);
+      }
+      std::stable_sort(wanting.begin(), wanting.end(),
+                       [&](int a, int b) { return cur.cost(a, i) < cur.cost(b, i); });
+      if (static_cast<int>(wanting.size()) > options.targeted_per_segment)
+        wanting.resize(static_cast<size_t>(options.targeted_per_segment));
+      for (int k : wanting) {
         const double li = cur.shapes[i].length, lj = cur.shapes[j].length, lk = cur.shapes[k].length;
         const double s0 = cur.segmentation.start(i);
         for (double r : {lj / lk, lk / lj}) add_cut(i, s0 + li * r / (1 + r));

@@ -26,6 +26,9 @@ struct RefinementOptions {
   /// the answer; refinement goes on (ours: a connected graph needs no temporary segments,
   /// which the thesis adds only as a fallback, Fig. 3.8).
   bool allow_disconnected = false;
+  /// Targeted cuts of segment i consider only this many k (those preferring i most); the
+  /// thesis tries all, which is quadratic in the segment count per iteration. Ours.
+  int targeted_per_segment = 2;
 };
 
 /// A segmentation with its bridge directions, costs and stable matching.
