@@ -78,6 +78,8 @@ std::exception_ptr transport_error(int status) {
     case 404: return std::make_exception_ptr(NotFound("no such route"));
     case 413:
       return std::make_exception_ptr(api::TooLarge("", "the request body is over the size limit"));
+    case 414:
+      return std::make_exception_ptr(api::TooLarge("", "the request URI is too long"));
     default: break;
   }
   return std::make_exception_ptr(std::runtime_error("httplib status " + std::to_string(status)));
@@ -138,6 +140,12 @@ void App::Impl::configure() {
   const std::size_t threads = settings.effective_threads();
   http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
   http.set_payload_max_length(settings.body_limit);
+  // SO_REUSEADDR only: httplib's default also sets SO_REUSEPORT, which lets a second
+  // server bind the same port silently and share its traffic.
+  http.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof yes);
+  });
   const auto micros = [](double seconds) {
     return std::chrono::microseconds(static_cast<long long>(seconds * 1e6));
   };

@@ -1,9 +1,10 @@
 // `sketchlift serve [flags]`: run the HTTP server until SIGTERM or SIGINT, then drain.
 #include <CLI/CLI.hpp>
-#include <pthread.h>
+#include <semaphore.h>
 #include <signal.h>
 
 #include <atomic>
+#include <csignal>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -16,36 +17,48 @@
 namespace sketchlift::server {
 namespace {
 
-/// Serves until a signal, then drains (App::shutdown). Signals are blocked in every
-/// thread and taken by one watcher thread with sigwait, so no work runs in a handler.
-int serve(const Settings& settings) {
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);  // inherited by the HTTP threads
+// Signals may land on any thread, also on ones that libraries start before main (BLAS
+// pools), so they cannot simply be blocked and sigwait-ed: the handler only posts a
+// semaphore (async-signal-safe) and a watcher thread does the work.
+sem_t g_signalled;
+volatile std::sig_atomic_t g_signal = 0;
 
+extern "C" void on_stop_signal(int sig) {
+  g_signal = sig;
+  sem_post(&g_signalled);
+}
+
+/// Serves until SIGTERM or SIGINT, then drains (App::shutdown) and returns 0.
+int serve(const Settings& settings) {
+  sem_init(&g_signalled, 0, 0);
   App app(settings, default_endpoints());
   const int port = app.bind();
   if (port < 0) {
     std::cerr << "sketchlift: cannot listen on " << settings.host << ':' << settings.port << '\n';
     return 1;
   }
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGTERM, &action, nullptr);
+  sigaction(SIGINT, &action, nullptr);
   std::cerr << "{\"level\":\"info\",\"message\":\"listening\",\"host\":\"" << settings.host
             << "\",\"port\":" << port << "}\n";
 
   std::atomic<bool> done{false};
   std::thread watcher([&] {
-    int sig = 0;
-    sigwait(&signals, &sig);
+    while (sem_wait(&g_signalled) != 0) {
+    }
     if (done) return;  // woken by ourselves after listen() ended on its own
-    std::cerr << "{\"level\":\"info\",\"message\":\"draining\",\"signal\":" << sig << "}\n";
+    std::cerr << "{\"level\":\"info\",\"message\":\"draining\",\"signal\":" << g_signal << "}\n";
     app.shutdown();
   });
   const bool served = app.listen();
   done = true;
-  pthread_kill(watcher.native_handle(), SIGTERM);  // no-op for the watcher if already past sigwait
+  sem_post(&g_signalled);  // release the watcher if no signal came
   watcher.join();
+  signal(SIGTERM, SIG_DFL);
+  signal(SIGINT, SIG_DFL);
   std::cerr << "{\"level\":\"info\",\"message\":\"stopped\"}\n";
   return served ? 0 : 1;
 }
