@@ -31,8 +31,10 @@ struct IntervalAssignment {
 /// class takes the largest minimum), then (2) a deterministic greedy that raises, on the
 /// smaller side of each unequal constraint, the span class sampled coarsest (largest
 /// length/count) among those whose raise actually grows that side, until no constraint
-/// changes or the growth budget runs out. Constraints that remain unequal (no class can
-/// help, e.g. a = a + b, or the budget ran out) are reported in `violated`; the caller then
+/// changes or the growth budget runs out. If it runs out, the constraints still unequal are
+/// dropped and the greedy restarts from the minimums (up to 4 rounds), so one infeasible
+/// loop does not inflate every count. Constraints that remain unequal (no class can help,
+/// e.g. a = a + b, or dropped) are reported in `violated`; the caller then
 /// meshes those sides with the larger count and reports T-junctions.
 /// `length` (same size as `minimum`) ranks spans for raising. Checks `deadline`.
 IntervalAssignment assign_intervals(const std::vector<int>& minimum,

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace sketchlift::quad {
 namespace {
 
@@ -47,11 +49,17 @@ TEST(IntervalAssignment, ConflictIsReportedNotLooped) {
   const IntervalAssignment a = assign_intervals({5, 1}, {1, 1}, {{{{{0}, {0, 1}}}}}, {}, Deadline::never());
   EXPECT_EQ(a.violated, (std::vector<int>{0}));
   EXPECT_EQ(a.count, (std::vector<int>{5, 1}));
-  // a = b + c and b = a + c: greedy raises until the budget, then reports both.
-  const IntervalAssignment b = assign_intervals({4, 4, 1}, {1, 1, 1},
-                                               {{{{{0}, {1, 2}}}}, {{{{1}, {0, 2}}}}}, {}, Deadline::never());
+  // a = b + c and b = a + c (infeasible: c = 0), next to an unrelated d = e + f: the greedy
+  // runs out of budget, drops the unequal conflict constraints and restarts, so the counts
+  // stay near their minimums instead of being inflated, and d = e + f still holds.
+  const IntervalAssignment b = assign_intervals({4, 4, 1, 5, 2, 2}, {1, 1, 1, 1, 1, 1},
+                                               {{{{{0}, {1, 2}}}}, {{{{1}, {0, 2}}}}, {{{{3}, {4, 5}}}}}, {},
+                                               Deadline::never());
   EXPECT_FALSE(b.violated.empty());
-  EXPECT_LE(b.count[0] + b.count[1] + b.count[2], 3 * (4 + 4 + 1) + 64);
+  EXPECT_EQ(std::count(b.violated.begin(), b.violated.end(), 2), 0);
+  EXPECT_LE(b.count[0] + b.count[1] + b.count[2], 4 + 4 + 1 + 4);
+  EXPECT_EQ(b.count[3], b.count[4] + b.count[5]);
+  EXPECT_EQ(b.count[3], 5);
 }
 
 TEST(IntervalAssignment, RejectsBadIndices) {
