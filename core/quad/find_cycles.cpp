@@ -631,7 +631,7 @@ CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& op
     }
   }
 
-  // Keep the faces that turn left in total (discrete Gauss-Bonnet: the turning of a face's
+  // Keep the simple faces that turn left in total (discrete Gauss-Bonnet: the turning of a face's
   // boundary about the surface normal is 2*pi minus the curvature it encloses, so positive for
   // any face that is not a sphere's worth of curvature; the outer face of an open sheet turns
   // right), each set of edges once (a lone loop is traced on both sides).
@@ -678,6 +678,13 @@ CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& op
       turning += kPi - interior;
     }
     if (turning <= 0) continue;
+    // A patch boundary is a simple loop: a face that walks a curve twice (a bridge between
+    // two parts) or passes a junction twice (a figure eight) bounds no disk.
+    std::set<int> edges_seen, corners_seen;
+    bool simple = true;
+    for (const auto& step : f.steps) simple &= edges_seen.insert(step.first).second;
+    for (int v : f.corners) simple &= corners_seen.insert(v).second;
+    if (!simple) continue;
     std::vector<int> key;
     for (const auto& step : f.steps) key.push_back(step.first);
     std::sort(key.begin(), key.end());
