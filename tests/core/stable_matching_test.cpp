@@ -69,7 +69,9 @@ TEST(StableMatching, RandomSymmetricCostsGiveStablePerfectMatchings) {
     const int unmatched = static_cast<int>(std::count(m.partner.begin(), m.partner.end(), -1));
     EXPECT_EQ(unmatched, n % 2) << "trial " << trial;
     for (int i = 0; i < n; ++i)
-      if (m.partner[i] >= 0) EXPECT_EQ(m.partner[m.partner[i]], i);
+      if (m.partner[i] >= 0) {
+        EXPECT_EQ(m.partner[m.partner[i]], i);
+      }
     EXPECT_TRUE(is_stable(c, m.partner)) << "trial " << trial;
   }
 }
