@@ -46,8 +46,8 @@ paths:
           description: alive
           headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
           content:
-            text/plain:
-              schema: { type: string }
+            application/json:
+              schema: { $ref: "#/components/schemas/Health" }
   /readyz:
     get:
       tags: [operations]
@@ -59,8 +59,8 @@ paths:
           description: ready
           headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
           content:
-            text/plain:
-              schema: { type: string }
+            application/json:
+              schema: { $ref: "#/components/schemas/Health" }
         "503": { $ref: "#/components/responses/Unavailable" }
   /metrics:
     get:
@@ -298,6 +298,11 @@ components:
       headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
       content: { application/problem+json: { schema: { $ref: "#/components/schemas/Problem" } } }
   schemas:
+    Health:
+      type: object
+      required: [status]
+      properties:
+        status: { type: string, enum: [alive, ready] }
     Problem:
       type: object
       description: RFC 9457 problem details.
