@@ -208,6 +208,24 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
                                       "supported here (first: " + unsupported.front().message + ")";
     throw Unsolvable(detail, unsupported);
   }
+  // Boundary sample at the start of every segment (reported per cycle, for diagnostics).
+  std::vector<std::vector<int>> segment_samples(static_cast<size_t>(n_cycles));
+  std::vector<std::vector<int>> segment_vertices(static_cast<size_t>(n_cycles));
+  for (int c = 0; c < n_cycles; ++c) {
+    const auto& l = general[static_cast<size_t>(c)];
+    if (!l) {
+      segment_samples[static_cast<size_t>(c)] = corner_samples[static_cast<size_t>(c)];
+      continue;
+    }
+    const Polyline3& pts = boundary[static_cast<size_t>(c)].points;
+    for (int k = 0; k < l->segments(); ++k) {
+      const Vec3 at = l->boundary.at(l->segmentation.start(k));
+      int best = 0;
+      for (size_t q = 1; q < pts.size(); ++q)
+        if ((pts[q] - at).squaredNorm() < (pts[static_cast<size_t>(best)] - at).squaredNorm()) best = static_cast<int>(q);
+      segment_samples[static_cast<size_t>(c)].push_back(best);
+    }
+  }
 
   // Breakpoints: both ends of every used curve plus every corner of every cycle using it.
   const size_t n_curves = net.curves.size();
@@ -279,6 +297,14 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
         graph.nodes.push_back(pos(static_cast<int>(r)));
       }
       key_node[k] = root_node[r];
+    }
+    for (int c = 0; c < n_cycles; ++c) {
+      const CycleBoundary& b = boundary[static_cast<size_t>(c)];
+      for (int k : segment_samples[static_cast<size_t>(c)]) {
+        const auto it = key_index.find({b.curve[static_cast<size_t>(k)], b.curve_point[static_cast<size_t>(k)]});
+        segment_vertices[static_cast<size_t>(c)].push_back(
+            it == key_index.end() ? -1 : key_node[static_cast<size_t>(it->second)]);
+      }
     }
     // Spans: consecutive breakpoints of each curve.
     std::map<std::pair<int, int>, int> span_at;  // (curve, first point) -> span
@@ -528,11 +554,13 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
         g(0, j) = ids[3][static_cast<size_t>(nv - j)];
       }
       for (int j = 1; j < nv; ++j) {
+        deadline.check("meshing");  // one patch may hold most of the mesh: check per row
         for (int i = 1; i < nu; ++i) {
           g(i, j) = static_cast<int>(mesh.vertices.size());
           mesh.vertices.push_back(grid.at(i, j));
         }
       }
+      const int first_face = static_cast<int>(mesh.faces.size());
       for (int j = 0; j < nv; ++j) {
         for (int i = 0; i < nu; ++i) mesh.faces.push_back({g(i, j), g(i + 1, j), g(i + 1, j + 1), g(i, j + 1)});
       }
@@ -540,6 +568,7 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
       out.cycle = patch.cycle;
       out.corners = {g(0, 0), g(nu, 0), g(nu, nv), g(0, nv)};
       out.grid = {nu, nv};
+      out.first_face = first_face;
       result.patches.push_back(out);
     }
 
@@ -563,6 +592,9 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
       for (Patch& p : result.patches) {
         for (int& v : p.corners) v = remap[static_cast<size_t>(v)];
       }
+      for (auto& sv : segment_vertices) {
+        for (int& v : sv) v = v < 0 ? -1 : remap[static_cast<size_t>(v)];
+      }
     }
   }
 
@@ -570,6 +602,9 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
   for (int c = 0; c < n_cycles; ++c) {
     CycleReport rep;
     rep.curves = net.cycles[static_cast<size_t>(c)];
+    rep.boundary = boundary[static_cast<size_t>(c)].points;
+    rep.segment_breaks = segment_samples[static_cast<size_t>(c)];
+    rep.segment_vertices = segment_vertices[static_cast<size_t>(c)];
     if (const auto& l = general[static_cast<size_t>(c)]) {
       rep.segments = l->segments();
       rep.pairs = l->pairs;
@@ -586,6 +621,7 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
     }
     result.cycles.push_back(std::move(rep));
   }
+  deadline.check("mesh checks");
   const MeshCheck check = check_mesh(result.mesh);
   result.t_junctions = check.t_junctions;
   result.watertight = check.watertight;

@@ -356,6 +356,14 @@ TEST(Quadrangulate, DeadlineIsHonoured) {
   EXPECT_THROW(quadrangulate(unit_square(), {}, expired), DeadlineExceeded);
 }
 
+TEST(Quadrangulate, DeadlineStopsInsideOneLargePatch) {
+  // One patch of a million quads takes far longer than 5 ms to mesh; the solve must stop
+  // inside it rather than finish late.
+  QuadrangulateOptions options;
+  options.edge_length = 1e-3;
+  EXPECT_THROW(quadrangulate(unit_square(), options, Deadline(0.005)), DeadlineExceeded);
+}
+
 // ---- a real loop: pocket4sided.lop (cubic B-splines), sampled densely --------------------
 
 Vec3 de_boor(int degree, const std::vector<double>& knots, const std::vector<Vec3>& cps, double t) {
