@@ -12,6 +12,10 @@ while read -r pkg; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
 done < "$here/debian-packages.txt"
 
+# Node.js runs only test tooling. A machine may already have its own node and npm (not
+# Debian's, which conflict with it); Debian's are installed only when there is no npm.
+command -v npm >/dev/null || missing+=(nodejs npm)
+
 if ((${#missing[@]})); then
   echo "install-deps: installing ${missing[*]}" >&2
   SUDO=""; [[ $(id -u) -ne 0 ]] && SUDO="sudo"
