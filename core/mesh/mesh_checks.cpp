@@ -7,27 +7,10 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "core/union_find.h"
+
 namespace sketchlift {
 namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[static_cast<size_t>(x)] != x) {
-      parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
-      x = parent[static_cast<size_t>(x)];
-    }
-    return x;
-  }
-  bool unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return false;
-    parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
-    return true;
-  }
-};
 
 double diagonal(const std::vector<Vec3>& v) {
   if (v.empty()) return 0;
