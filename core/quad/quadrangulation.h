@@ -14,6 +14,9 @@ struct Patch {
   int cycle = -1;
   std::array<int, 4> corners{};
   std::array<int, 2> grid{};  ///< {nu, nv}
+  /// Its nu * nv faces are mesh.faces[first_face ...], row by row: face (i, j) is
+  /// first_face + j * nu + i, walked (i,j), (i+1,j), (i+1,j+1), (i,j+1).
+  int first_face = 0;
 };
 
 /// What the solver decided for one cycle.
@@ -24,6 +27,12 @@ struct CycleReport {
   int patches = 0;
   int irregular_vertices = 0;
   double matching_cost = 0;              ///< average matching cost of the pairs
+  /// The cycle's boundary as walked (closed implicitly, input samples).
+  Polyline3 boundary;
+  /// Per segment k: index into `boundary` of its start (segment k runs to the start of k + 1).
+  std::vector<int> segment_breaks;
+  /// Per segment k: the mesh vertex at its start.
+  std::vector<int> segment_vertices;
 };
 
 /// The welded quad mesh of the whole network plus its coarse layout.
