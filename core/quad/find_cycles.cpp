@@ -401,7 +401,7 @@ CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& op
         const int n0 = event_node[ev[k]], n1 = event_node[ev[k + 1]];
         const double len = e1.s - e0.s;
         if (len <= 0) continue;
-        if (n0 == n1 && len < 4 * tol) continue;  // a stub inside one junction
+        if (n0 == n1 && len < 4 * tol) continue;  // a tiny loop inside one junction
         Edge edge{n0, n1, {nodes[n0].position}, static_cast<int>(c), 0, 0};
         const double keep_off = 0.25 * scale.spacing;
         for (std::size_t i = 0; i < pts.size(); ++i) {
