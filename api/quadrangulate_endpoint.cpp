@@ -11,6 +11,7 @@
 #include "api/gltf_writer.h"
 #include "api/mesh_json.h"
 #include "api/obj_polylines.h"
+#include "api/quad_diagnostics_svg.h"
 #include "core/quad/quadrangulate.h"
 
 namespace sketchlift::api {
@@ -24,8 +25,9 @@ std::string curve_name(const quad::CurveNetwork& network, const quad::CurveRef& 
 }
 
 /// The JSON response of API.md "POST /v1/quadrangulate". solve_ms is the only field that
-/// varies between runs of the same request (docs/design/networks.md).
-std::string response_json(const quad::Quadrangulation& q, double solve_ms) {
+/// varies between runs of the same request (docs/design/networks.md). `diagnostics_svg`
+/// adds "diagnostics": {"svg": ...} (docs/design/quad_diagnostics.md).
+std::string response_json(const quad::Quadrangulation& q, double solve_ms, bool diagnostics_svg) {
   ojson out;
   out["mesh"] = mesh_json(q.mesh);
   ojson patches = ojson::array();
@@ -63,6 +65,7 @@ std::string response_json(const quad::Quadrangulation& q, double solve_ms) {
   stats["watertight"] = q.watertight;
   stats["solve_ms"] = number_json(std::round(solve_ms * 10) / 10);
   out["stats"] = std::move(stats);
+  if (diagnostics_svg) out["diagnostics"]["svg"] = quad_diagnostics_svg(q);
   return out.dump();
 }
 
@@ -92,7 +95,7 @@ Encoded quadrangulate_endpoint(std::string_view body, std::string_view content_t
   out.content_type = std::string(media_type(context.format));
   switch (context.format) {
     case OutputFormat::json:
-      out.body = response_json(result, solve_ms);
+      out.body = response_json(result, solve_ms, context.diagnostics_svg);
       break;
     case OutputFormat::obj:
       out.body = write_obj_mesh(result.mesh);
