@@ -391,13 +391,55 @@ CycleLayout layout_loop(const ClosedCurve& curve, const Segmentation& initial,
   return out;
 }
 
+/// `seg` with every range of `spans` (sample indices, forward) made one locked segment:
+/// breaks strictly inside a range are dropped, its ends become breaks.
+Segmentation with_locked_segments(const ClosedCurve& curve, const Segmentation& seg,
+                                  const std::vector<std::array<int, 2>>& spans) {
+  const double len = curve.length();
+  const double tol = 1e-9 * len;
+  auto pos = [&](int k) {
+    const double s = curve.arc[static_cast<size_t>(((k % curve.size()) + curve.size()) % curve.size())];
+    return s >= len ? s - len : s;
+  };
+  auto inside = [&](double x, double a, double b) {  // strictly inside the forward range a -> b
+    double d = x - a, w = b - a;
+    while (d < 0) d += len;
+    while (w <= 0) w += len;
+    return d > tol && d < w - tol;
+  };
+  std::vector<std::pair<double, char>> items;
+  for (int k = 0; k < seg.size(); ++k) {
+    bool drop = false;
+    for (const auto& sp : spans) drop = drop || inside(seg.start(k), pos(sp[0]), pos(sp[1]));
+    if (!drop) items.emplace_back(seg.start(k), seg.locked.empty() ? char(0) : seg.locked[static_cast<size_t>(k)]);
+  }
+  for (const auto& sp : spans) {
+    for (int e = 0; e < 2; ++e) {
+      const double x = pos(sp[static_cast<size_t>(e)]);
+      bool found = false;
+      for (auto& it : items) {
+        if (std::abs(it.first - x) <= tol || std::abs(std::abs(it.first - x) - len) <= tol) {
+          found = true;
+          if (e == 0) it.second = 1;
+        }
+      }
+      if (!found) items.emplace_back(x, e == 0 ? char(1) : char(0));
+    }
+  }
+  std::sort(items.begin(), items.end());
+  Segmentation out;
+  for (const auto& [b, l] : items) { out.breaks.push_back(b); out.locked.push_back(l); }
+  return out;
+}
+
 }  // namespace
 
 CycleLayout cycle_layout(const Polyline3& loop, const std::vector<int>& joins,
                          const CycleLayoutOptions& options, const Deadline& deadline) {
   const ClosedCurve curve = make_closed_curve(loop);
   const std::vector<int> j = curve.size() == static_cast<int>(loop.size()) ? joins : std::vector<int>{};
-  const Segmentation initial = initial_segmentation(curve, j, options.segmentation);
+  Segmentation initial = initial_segmentation(curve, j, options.segmentation);
+  if (!options.locked_segments.empty()) initial = with_locked_segments(curve, initial, options.locked_segments);
   return layout_loop(curve, initial, options, deadline, 0);
 }
 

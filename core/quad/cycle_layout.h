@@ -20,6 +20,9 @@ struct CycleLayoutOptions {
   /// Move every segment break onto the nearest input sample after refinement, so that a
   /// network mesher can cut its curves at sample indices (quadrangulate() sets this).
   bool snap_to_samples = false;
+  /// Sample ranges (from, to), walked forward and possibly wrapping, that must each be one
+  /// segment that is never refined (bridges to interior loops, core/quad/interior_loops.h).
+  std::vector<std::array<int, 2>> locked_segments;
   /// JSON pointer named by the Unsolvable errors (quadrangulate() passes "/cycles/<i>").
   std::string error_pointer = "/cycles";
 };

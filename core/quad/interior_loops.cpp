@@ -1,0 +1,304 @@
+#include "core/quad/interior_loops.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/errors.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/quad_quality.h"
+#include "core/quad/closed_curve.h"
+
+namespace sketchlift::quad {
+namespace {
+
+Vec3 vector_area(const Polyline3& p) {
+  Vec3 a = Vec3::Zero();
+  for (size_t k = 0; k < p.size(); ++k) a += p[k].cross(p[(k + 1) % p.size()]);
+  return 0.5 * a;
+}
+
+double loop_length(const Polyline3& p) {
+  double len = 0;
+  for (size_t k = 0; k < p.size(); ++k) len += (p[(k + 1) % p.size()] - p[k]).norm();
+  return len;
+}
+
+/// The corner window is a fraction of the loop's length; a bridged loop is longer than the
+/// face's outer loop (bridges twice, holes), which would suppress corners near bridge ends.
+/// Keep the window that of the outer loop.
+SegmentationOptions outer_scaled(SegmentationOptions o, double outer_len, double loop_len) {
+  if (loop_len > 0) o.corners.window *= outer_len / loop_len;
+  return o;
+}
+
+double diagonal(const Polyline3& p) {
+  Vec3 lo = p.front(), hi = p.front();
+  for (const Vec3& x : p) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  return (hi - lo).norm();
+}
+
+/// Segment of every sample (by arc length), -1 for excluded samples.
+std::vector<int> sample_segments(const ClosedCurve& c, const Segmentation& seg, size_t samples) {
+  std::vector<int> out(samples, -1);
+  const double len = c.length();
+  for (size_t k = 0; k < samples; ++k) {
+    const double s = c.arc[k];
+    for (int i = 0; i < seg.size(); ++i) {
+      double d = s - seg.start(i);
+      while (d < 0) d += len;
+      if (d < seg.length_of(i, len)) { out[k] = i; break; }
+    }
+  }
+  return out;
+}
+
+struct LoopShapes {
+  ClosedCurve curve;
+  Segmentation seg;
+  std::vector<SegmentShape> shapes;
+  std::vector<Vec3> directions;
+  std::vector<int> sample_segment;
+};
+
+LoopShapes loop_shapes(const Polyline3& loop, const std::vector<int>& joins, bool flip,
+                       const SegmentationOptions& so, const InteriorLoopOptions& o) {
+  LoopShapes s;
+  s.curve = make_closed_curve(loop);
+  s.seg = initial_segmentation(s.curve, joins, so);
+  s.shapes = segment_shapes(s.curve, s.seg, o.cost);
+  s.directions = initial_bridge_directions(s.shapes, o.cost);
+  // A hole's own "inside" is the face's outside: its bridges point away from it.
+  if (flip) {
+    for (Vec3& d : s.directions) d = -d;
+    for (SegmentShape& sh : s.shapes) sh.normal = -sh.normal;
+  }
+  s.sample_segment = sample_segments(s.curve, s.seg, loop.size());
+  return s;
+}
+
+struct BridgeEnds { size_t p = 0, q = 0; double d2 = 0; };
+
+/// The shortest straight segment between the samples of segment bi of `loop` (bridge
+/// samples excluded) and segment bj of `hole`; among near-equal ones the one nearest both
+/// segments' middles. d2 = inf when a segment has no usable sample.
+BridgeEnds shortest_bridge(const LoopShapes& a, const LoopShapes& b, const Polyline3& loop,
+                           const Polyline3& hole, const std::vector<char>& on_bridge, int bi, int bj) {
+  size_t pa = 0, pb = 0;
+  double d2 = std::numeric_limits<double>::infinity();
+  for (size_t p = 0; p < loop.size(); ++p) {
+    if (a.sample_segment[p] != bi || on_bridge[p]) continue;
+    for (size_t q = 0; q < hole.size(); ++q) {
+      if (b.sample_segment[q] != bj) continue;
+      const double d = (loop[p] - hole[q]).squaredNorm();
+      if (d < d2 - 1e-24) { d2 = d; pa = p; pb = q; }
+    }
+  }
+  if (!std::isfinite(d2)) return {0, 0, d2};
+  auto off = [](const LoopShapes& l, int seg, size_t k) {
+    const double len = l.curve.length();
+    double d = l.curve.arc[k] - (l.seg.start(seg) + 0.5 * l.seg.length_of(seg, len));
+    while (d < -0.5 * len) d += len;
+    while (d > 0.5 * len) d -= len;
+    return std::abs(d);
+  };
+  double best_off = std::numeric_limits<double>::infinity();
+  const double limit = d2 * (1 + 1e-9) + 1e-24;
+  for (size_t p = 0; p < loop.size(); ++p) {
+    if (a.sample_segment[p] != bi || on_bridge[p]) continue;
+    for (size_t q = 0; q < hole.size(); ++q) {
+      if (b.sample_segment[q] != bj || (loop[p] - hole[q]).squaredNorm() > limit) continue;
+      const double o = off(a, bi, p) + off(b, bj, q);
+      if (o < best_off - 1e-12) { best_off = o; pa = p; pb = q; }
+    }
+  }
+  return {pa, pb, (loop[pa] - hole[pb]).squaredNorm()};
+}
+
+/// True when the open 2D segments p0-p1 and q0-q1 cross or touch (collinear overlap too).
+bool segments_meet(const Vec2& p0, const Vec2& p1, const Vec2& q0, const Vec2& q1) {
+  auto orient = [](const Vec2& a, const Vec2& b, const Vec2& c) {
+    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  };
+  const double d1 = orient(q0, q1, p0), d2 = orient(q0, q1, p1);
+  const double d3 = orient(p0, p1, q0), d4 = orient(p0, p1, q1);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  auto on = [](const Vec2& a, const Vec2& b, const Vec2& c, double o) {
+    return o == 0 && std::min(a.x(), b.x()) <= c.x() && c.x() <= std::max(a.x(), b.x()) &&
+           std::min(a.y(), b.y()) <= c.y() && c.y() <= std::max(a.y(), b.y());
+  };
+  return on(q0, q1, p0, d1) || on(q0, q1, p1, d2) || on(p0, p1, q0, d3) || on(p0, p1, q1, d4);
+}
+
+/// Does the straight bridge a-b (shrunk by 1e-6 at both ends) meet an edge of a loop,
+/// seen along the outer loop's normal?
+bool bridge_crosses(const Vec3& a, const Vec3& b, const std::vector<const Polyline3*>& loops, const Vec3& normal) {
+  const Vec3 n = normal.normalized();
+  Vec3 u = n.unitOrthogonal();
+  const Vec3 v = n.cross(u);
+  auto flat = [&](const Vec3& x) { return Vec2(x.dot(u), x.dot(v)); };
+  const Vec3 a1 = a + 1e-6 * (b - a), b1 = b - 1e-6 * (b - a);
+  const Vec2 p0 = flat(a1), p1 = flat(b1);
+  for (const Polyline3* l : loops)
+    for (size_t k = 0; k < l->size(); ++k)
+      if (segments_meet(p0, p1, flat((*l)[k]), flat((*l)[(k + 1) % l->size()]))) return true;
+  return false;
+}
+
+}  // namespace
+
+BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Polyline3>& holes,
+                                  const InteriorLoopOptions& options) {
+  if (outer.size() < 3) throw InvalidInput("/cycles", "the outer loop needs at least 3 points");
+  const Vec3 normal = vector_area(outer);
+  if (!(normal.norm() > 0)) throw InvalidInput("/cycles", "the outer loop encloses no area");
+  const double diam = diagonal(outer);
+  double step = options.bridge_step;
+  if (!(step > 0)) {
+    double len = 0;
+    for (size_t k = 0; k < outer.size(); ++k) len += (outer[(k + 1) % outer.size()] - outer[k]).norm();
+    step = len / static_cast<double>(outer.size());
+  }
+  BridgedLoop out;
+  out.loop = outer;
+  std::vector<char> on_bridge(outer.size(), 0);
+  for (size_t h = 0; h < holes.size(); ++h) {
+    const std::string where = "/holes/" + std::to_string(h);
+    Polyline3 hole = holes[h];
+    if (hole.size() < 3) throw InvalidInput(where, "a hole needs at least 3 points");
+    const Vec3 ha = vector_area(hole);
+    if (!(ha.norm() > 0)) throw InvalidInput(where, "the hole encloses no area");
+    if (ha.dot(normal) > 0) std::reverse(hole.begin(), hole.end());  // opposite orientation
+
+    const double outer_len = loop_length(outer);
+    const LoopShapes a = loop_shapes(out.loop, out.joins, false,
+                                     outer_scaled(options.segmentation, outer_len, loop_length(out.loop)), options);
+    const LoopShapes b = loop_shapes(hole, {}, true, options.segmentation, options);
+    std::vector<SegmentShape> shapes = a.shapes;
+    shapes.insert(shapes.end(), b.shapes.begin(), b.shapes.end());
+    std::vector<Vec3> dirs = a.directions;
+    dirs.insert(dirs.end(), b.directions.begin(), b.directions.end());
+    const Eigen::MatrixXd cost = matching_costs(shapes, dirs, diam, options.cost);
+    const int na = a.seg.size(), nb = b.seg.size();
+    // Segments of the loop so far that carry a bridge sample are not candidates.
+    std::vector<char> excluded(static_cast<size_t>(na), 0);
+    for (size_t k = 0; k < out.loop.size(); ++k)
+      if (on_bridge[k] && a.sample_segment[k] >= 0) excluded[static_cast<size_t>(a.sample_segment[k])] = 1;
+    // Candidate pairs by increasing cost (ties by index); the first whose bridge crosses no
+    // loop (the face so far, this hole, the holes still to come) is taken.
+    std::vector<std::array<int, 2>> candidates;
+    for (int i = 0; i < na; ++i)
+      if (!excluded[static_cast<size_t>(i)])
+        for (int j = 0; j < nb; ++j) candidates.push_back({i, j});
+    std::stable_sort(candidates.begin(), candidates.end(), [&](const auto& x, const auto& y) {
+      return cost(x[0], na + x[1]) < cost(y[0], na + y[1]) - 1e-12;
+    });
+    std::vector<const Polyline3*> obstacles = {&out.loop, &hole};
+    for (size_t g = h + 1; g < holes.size(); ++g) obstacles.push_back(&holes[g]);
+    int bi = -1, bj = -1;
+    size_t pa = 0, pb = 0;
+    double d2 = std::numeric_limits<double>::infinity();
+    for (const auto& cand : candidates) {
+      const auto [p, q, d] = shortest_bridge(a, b, out.loop, hole, on_bridge, cand[0], cand[1]);
+      if (!std::isfinite(d) || bridge_crosses(out.loop[p], hole[q], obstacles, normal)) continue;
+      bi = cand[0]; bj = cand[1]; pa = p; pb = q; d2 = d;
+      break;
+    }
+    if (bi < 0) throw Unsolvable(where, "no straight bridge from this hole to the face crosses no other loop");
+    const Vec3 A = out.loop[pa], B = hole[pb];
+    const int n = std::max(2, static_cast<int>(std::round(std::sqrt(d2) / step)));
+    Polyline3 bridge;  // interior samples A -> B
+    for (int k = 1; k < n; ++k) bridge.push_back(A + (B - A) * (static_cast<double>(k) / n));
+
+    // outer[pa ..] -> A -> bridge -> hole[pb ..] -> B -> bridge back.
+    const size_t m = out.loop.size(), mh = hole.size();
+    Polyline3 loop;
+    std::vector<char> flag;
+    std::vector<int> joins;
+    for (size_t k = 0; k < m; ++k) {
+      loop.push_back(out.loop[(pa + k) % m]);
+      flag.push_back(on_bridge[(pa + k) % m]);
+    }
+    for (int j : out.joins) joins.push_back(static_cast<int>((static_cast<size_t>(j) + m - pa) % m));
+    for (auto& side : out.bridge_sides)
+      for (int& k : side) k = static_cast<int>((static_cast<size_t>(k) + m - pa) % m);
+    joins.push_back(0);
+    joins.push_back(static_cast<int>(loop.size()));
+    loop.push_back(A);
+    flag.push_back(1);
+    for (const Vec3& x : bridge) { loop.push_back(x); flag.push_back(1); }
+    joins.push_back(static_cast<int>(loop.size()));
+    for (size_t k = 0; k < mh; ++k) { loop.push_back(hole[(pb + k) % mh]); flag.push_back(k == 0); }
+    joins.push_back(static_cast<int>(loop.size()));
+    loop.push_back(B);
+    flag.push_back(1);
+    for (auto it = bridge.rbegin(); it != bridge.rend(); ++it) { loop.push_back(*it); flag.push_back(1); }
+    flag[0] = 1;
+    const int hole_start = static_cast<int>(m) + n;
+    const int back_start = hole_start + static_cast<int>(mh);
+    out.bridge_sides.push_back({static_cast<int>(m), hole_start});
+    out.bridge_sides.push_back({back_start, 0});
+    std::sort(joins.begin(), joins.end());
+    joins.erase(std::unique(joins.begin(), joins.end()), joins.end());
+    out.loop = std::move(loop);
+    on_bridge = std::move(flag);
+    out.joins = std::move(joins);
+    out.bridges.push_back({A, B});
+  }
+  return out;
+}
+
+HoledMesh quadrangulate_with_holes(const Polyline3& outer, const std::vector<Polyline3>& holes,
+                                   double edge_length, const InteriorLoopOptions& options,
+                                   const Deadline& deadline) {
+  HoledMesh out;
+  out.bridged = bridge_interior_loops(outer, holes, options);
+  CycleLayoutOptions lo;
+  lo.segmentation = outer_scaled(options.segmentation, loop_length(outer), loop_length(out.bridged.loop));
+  lo.locked_segments = out.bridged.bridge_sides;
+  out.layout = cycle_layout(out.bridged.loop, out.bridged.joins, lo, deadline);
+  const double diam = diagonal(outer);
+  const double h = edge_length > 0 && std::isfinite(edge_length) ? edge_length : diam / 50.0;
+  std::vector<int> intervals = chord_intervals(out.layout, h);
+  // The two sides of a bridge take one interval count (the larger of their chords'), so
+  // their samples coincide and weld: a chord's count is free, raising one stays consistent.
+  const ClosedCurve curve = make_closed_curve(out.bridged.loop);
+  auto chord_at = [&](int sample) {
+    const double x = curve.arc[static_cast<size_t>(sample)];
+    const double len = curve.length();
+    for (int k = 0; k < out.layout.segments(); ++k) {
+      const double d = std::abs(out.layout.segmentation.start(k) - x);
+      if (d > 1e-9 * len && std::abs(d - len) > 1e-9 * len) continue;
+      for (size_t e = 0; e < out.layout.curves.size(); ++e)
+        if (out.layout.curve_segment[e] == k) return out.layout.curve_chord[e];
+    }
+    throw Unsolvable("/holes", "a bridge did not stay one segment of the layout");
+  };
+  for (size_t s = 0; s + 1 < out.bridged.bridge_sides.size(); s += 2) {
+    const int c0 = chord_at(out.bridged.bridge_sides[s][0]), c1 = chord_at(out.bridged.bridge_sides[s + 1][0]);
+    const int n = std::max(intervals[static_cast<size_t>(c0)], intervals[static_cast<size_t>(c1)]);
+    intervals[static_cast<size_t>(c0)] = intervals[static_cast<size_t>(c1)] = n;
+  }
+  // Equalising may need another pass when chords are shared between bridges.
+  for (size_t s = 0; s + 1 < out.bridged.bridge_sides.size(); s += 2) {
+    const int c0 = chord_at(out.bridged.bridge_sides[s][0]), c1 = chord_at(out.bridged.bridge_sides[s + 1][0]);
+    if (intervals[static_cast<size_t>(c0)] != intervals[static_cast<size_t>(c1)])
+      throw Unsolvable("/holes", "the two sides of a bridge could not take one interval count");
+  }
+  const PolyMesh mesh = mesh_cycle_layout(out.layout, intervals);
+  out.mesh = weld_vertices(mesh, 1e-7 * diam).mesh;
+  // Never hand back a folded or cracked answer.
+  const MeshCheck check = check_mesh(out.mesh);
+  const double min_jacobian = quad_quality(out.mesh).min;
+  if (!check.watertight || check.boundary_loops != 1 + static_cast<int>(holes.size()))
+    throw Unsolvable("/holes", "the face with holes did not mesh into one welded surface with " +
+                                   std::to_string(1 + holes.size()) + " boundary loops");
+  if (!(min_jacobian > 0))
+    throw Unsolvable("/holes", "the layout of the face with holes folds (minimum scaled Jacobian " +
+                                   std::to_string(min_jacobian) + "); not supported yet");
+  return out;
+}
+
+}  // namespace sketchlift::quad
