@@ -20,6 +20,7 @@
 #include "core/quad/cycle_layout.h"
 #include "core/quad/find_cycles.h"
 #include "core/quad/interval_assignment.h"
+#include "core/union_find.h"
 
 namespace sketchlift::quad {
 namespace {
@@ -34,23 +35,6 @@ namespace {
 // (polylines between new nodes) to the SpanGraph and return several patches per cycle.
 
 using Clock = std::chrono::steady_clock;
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[static_cast<size_t>(x)] != x) {
-      parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
-      x = parent[static_cast<size_t>(x)];
-    }
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
-  }
-};
 
 /// A polyline between two nodes; the unit that gets one interval count and one sampling.
 struct Span {
