@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "api/contour_render.h"
-#include "api/gltf_reader.h"
+#include "bench/shared_rigs.h"
 #include "core/eval/joint_error.h"
 #include "core/rig/joint_roles.h"
 #include "core/rig/pose_library.h"
@@ -21,13 +21,6 @@
 namespace {
 
 using namespace sketchlift;
-
-rig::Rig read_rig(const std::string& file) {
-  std::ifstream in(std::string(SKETCHLIFT_SHARED_DATA) + "/rigs/" + file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return api::read_rig_glb(s.str(), api::Limits{});
-}
 
 /// Camera yaw that looks at the character's front: the view direction is -forward.
 double front_yaw(const rig::JointRoles& r) {
@@ -43,7 +36,7 @@ constexpr ViewSpec kViews[] = {{"front", 0, 5}, {"three_quarter", 45, 10}, {"sid
 
 void BM_GroundTruth(benchmark::State& state, const std::string& file, const std::string& pose_name,
                     int view_index) {
-  const rig::Rig rig = read_rig(file);
+  const rig::Rig rig = bench::shared_rig(file);
   const rig::JointRoles roles = rig::find_joint_roles(rig);
   const rig::Pose pose = rig::library_pose(rig, pose_name);
   const ViewSpec& view = kViews[view_index];

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "api/gltf_reader.h"
+#include "bench/shared_rigs.h"
 #include "core/contour/character_drawing.h"
 #include "core/contour/contour_drawing.h"
 #include "core/contour/view.h"
@@ -15,13 +15,6 @@
 namespace {
 
 using namespace sketchlift;
-
-rig::Rig read_rig(const std::string& file) {
-  std::ifstream in(std::string(SKETCHLIFT_SHARED_DATA) + "/rigs/" + file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return api::read_rig_glb(s.str(), api::Limits{});
-}
 
 /// Splits each triangle at its centroid (same surface, 3x the triangles, same skin).
 rig::Rig refined(rig::Rig rig) {
@@ -42,7 +35,7 @@ rig::Rig refined(rig::Rig rig) {
 }
 
 void BM_DrawCharacter(benchmark::State& state) {
-  static const rig::Rig rig = refined(read_rig("CesiumMan.glb"));
+  static const rig::Rig rig = refined(bench::shared_rig("CesiumMan.glb"));
   const rig::Pose pose = rig::library_pose(rig, "walking");
   contour::CharacterDrawingOptions o;
   o.view = {60, 10, 0};

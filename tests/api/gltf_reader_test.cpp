@@ -14,24 +14,16 @@
 #include <sstream>
 
 #include "api/errors.h"
+#include "tests/api/rig_files.h"
 #include "api/gltf_writer.h"
 
 namespace sketchlift::api {
 namespace {
 
 using nlohmann::json;
+using testing::read_file;
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  EXPECT_TRUE(in.good()) << path;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string rig_bytes(const std::string& name) {
-  return read_file(std::string(SKETCHLIFT_SHARED_DATA) + "/rigs/" + name + ".glb");
-}
+std::string rig_bytes(const std::string& name) { return testing::shared_rig_bytes(name + ".glb"); }
 
 /// The GLB's JSON with its BIN chunk moved into buffers[0].uri as a data: URI.
 json glb_to_gltf(const std::string& glb) {

@@ -14,20 +14,14 @@
 #include <unistd.h>
 
 #include "api/errors.h"
+#include "tests/api/rig_files.h"
 #include "api/gltf_reader.h"
 
 namespace sketchlift::api {
 namespace {
 
 using nlohmann::json;
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  EXPECT_TRUE(in.good()) << path;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_file;
 
 struct Validation {
   int status = -1;
@@ -312,7 +306,7 @@ TEST(GltfWriter, InconsistentSkinsAreInvalidInput) {
 }
 
 std::string rigged_simple() {
-  return read_file(std::string(SKETCHLIFT_SHARED_DATA) + "/rigs/RiggedSimple.glb");
+  return testing::shared_rig_bytes("RiggedSimple.glb");
 }
 
 TEST(GltfWriter, PosedRiggedSimpleIsValidAndCarriesThePose) {
