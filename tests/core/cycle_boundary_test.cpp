@@ -3,15 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "tests/core/quad_test_shapes.h"
 
 namespace sketchlift::quad {
 namespace {
 
-Polyline3 line(const Vec3& a, const Vec3& b, int samples) {
-  Polyline3 p;
-  for (int k = 0; k < samples; ++k) p.push_back(a + (b - a) * (static_cast<double>(k) / (samples - 1)));
-  return p;
-}
+using test::line;
 
 CurveNetwork square() {
   CurveNetwork n;

@@ -9,6 +9,13 @@
 
 namespace sketchlift::quad::test {
 
+/// Open polyline from a to b with `samples` evenly spaced points (both ends included).
+inline Polyline3 line(const Vec3& a, const Vec3& b, int samples) {
+  Polyline3 p;
+  for (int k = 0; k < samples; ++k) p.push_back(a + (b - a) * (static_cast<double>(k) / (samples - 1)));
+  return p;
+}
+
 /// Closed polygon through `corners` (z = 0 unless given), each side sampled every `step`.
 inline Polyline3 polygon(const std::vector<Vec3>& corners, double step = 0.05) {
   Polyline3 out;

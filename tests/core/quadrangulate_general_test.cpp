@@ -5,15 +5,12 @@
 
 #include "core/mesh/mesh_checks.h"
 #include "core/quad/quadrangulate.h"
+#include "tests/core/quad_test_shapes.h"
 
 namespace sketchlift::quad {
 namespace {
 
-Polyline3 line(const Vec3& a, const Vec3& b, int samples) {
-  Polyline3 p;
-  for (int k = 0; k < samples; ++k) p.push_back(a + (b - a) * (double(k) / (samples - 1)));
-  return p;
-}
+using test::line;
 
 /// One cycle of straight curves through `corners` (closed), each sampled every ~0.05.
 void add_polygon(CurveNetwork& n, const std::vector<Vec3>& corners, const std::string& name) {

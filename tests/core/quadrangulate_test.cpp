@@ -12,15 +12,12 @@
 #include "core/errors.h"
 #include "core/mesh/mesh_checks.h"
 #include "core/mesh/quad_quality.h"
+#include "tests/core/quad_test_shapes.h"
 
 namespace sketchlift::quad {
 namespace {
 
-Polyline3 line(const Vec3& a, const Vec3& b, int samples) {
-  Polyline3 p;
-  for (int k = 0; k < samples; ++k) p.push_back(a + (b - a) * (static_cast<double>(k) / (samples - 1)));
-  return p;
-}
+using test::line;
 
 /// Distance from x to the polyline p.
 double distance_to(const Polyline3& p, const Vec3& x) {
