@@ -583,30 +583,21 @@ class Reader {
               continue;
             }
             case 'L': { const Vec2 p = pt(rel); begin(); push(m(p)); cp = p; break; }
-            case 'H': {
-              const double x = sc.number();
-              begin();
-              cp.x() = rel ? cp.x() + x : x;
-              push(m(cp));
-              break;
-            }
+            case 'H':
             case 'V': {
-              const double y = sc.number();
+              const int axis = op == 'H' ? 0 : 1;
+              const double v = sc.number();
               begin();
-              cp.y() = rel ? cp.y() + y : y;
+              cp[axis] = rel ? cp[axis] + v : v;
               push(m(cp));
               break;
             }
-            case 'C': {
-              const Vec2 c1 = pt(rel), c2 = pt(rel), p = pt(rel);
-              begin();
-              cubic(m, cp, c1, c2, p);
-              last_c2 = c2;
-              cp = p;
-              break;
-            }
+            case 'C':
             case 'S': {
-              const Vec2 c1 = (prev == 'C' || prev == 'S') ? Vec2(2 * cp - last_c2) : cp;
+              // S reflects the previous cubic's second control point (or starts at cp).
+              const Vec2 c1 = op == 'C'                         ? pt(rel)
+                              : (prev == 'C' || prev == 'S') ? Vec2(2 * cp - last_c2)
+                                                                : cp;
               const Vec2 c2 = pt(rel), p = pt(rel);
               begin();
               cubic(m, cp, c1, c2, p);
@@ -614,16 +605,12 @@ class Reader {
               cp = p;
               break;
             }
-            case 'Q': {
-              const Vec2 c = pt(rel), p = pt(rel);
-              begin();
-              quad(m, cp, c, p);
-              last_q = c;
-              cp = p;
-              break;
-            }
+            case 'Q':
             case 'T': {
-              const Vec2 c = (prev == 'Q' || prev == 'T') ? Vec2(2 * cp - last_q) : cp;
+              // T reflects the previous quadratic's control point (or starts at cp).
+              const Vec2 c = op == 'Q'                         ? pt(rel)
+                             : (prev == 'Q' || prev == 'T') ? Vec2(2 * cp - last_q)
+                                                               : cp;
               const Vec2 p = pt(rel);
               begin();
               quad(m, cp, c, p);
