@@ -10,6 +10,7 @@
 
 #include "api/quadrangulate_endpoint.h"
 #include "core/quad/quadrangulate.h"
+#include "tests/api/square_request.h"
 
 namespace sketchlift::api {
 namespace {
@@ -129,20 +130,7 @@ TEST(QuadDiagnosticsSvg, SameInputSameBytes) {
   EXPECT_EQ(a.find("-0.00"), std::string::npos);
 }
 
-std::string square_request() {
-  auto side = [](const char* id, double x0, double y0, double x1, double y1) {
-    std::string pts;
-    for (int i = 0; i <= 20; ++i) {
-      const double t = i / 20.0;
-      pts += (i ? "," : "") + std::string("[") + std::to_string(x0 + t * (x1 - x0)) + "," +
-             std::to_string(y0 + t * (y1 - y0)) + ",0]";
-    }
-    return std::string("{\"id\":\"") + id + "\",\"points\":[" + pts + "]}";
-  };
-  return "{\"curves\":[" + side("bottom", 0, 0, 1, 0) + "," + side("right", 1, 0, 1, 1) + "," +
-         side("top", 0, 1, 1, 1) + "," + side("left", 0, 1, 0, 0) +
-         "],\"cycles\":[[\"bottom\",\"right\",\"-top\",\"left\"]],\"options\":{\"edge_length\":0.1}}";
-}
+using testing::square_request;
 
 TEST(QuadDiagnosticsSvg, EndpointAddsTheFieldOnlyWhenAskedAndOnlyForJson) {
   RequestContext ctx;
