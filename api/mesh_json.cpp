@@ -33,16 +33,31 @@ nlohmann::ordered_json number_json(double x) {
   return y;
 }
 
-nlohmann::ordered_json mesh_json(const PolyMesh& mesh) {
-  nlohmann::ordered_json vertices = nlohmann::ordered_json::array();
-  for (const Vec3& v : mesh.vertices)
-    vertices.push_back({number_json(v.x()), number_json(v.y()), number_json(v.z())});
-  nlohmann::ordered_json faces = nlohmann::ordered_json::array();
-  for (const auto& f : mesh.faces) faces.push_back(f);
-  nlohmann::ordered_json out;
-  out["vertices"] = std::move(vertices);
-  out["faces"] = std::move(faces);
-  return out;
+void append_mesh_json(std::string& out, const PolyMesh& mesh) {
+  // ~12 characters per coordinate and ~8 per index: reserve once.
+  out.reserve(out.size() + 32 + mesh.vertices.size() * 40 + mesh.faces.size() * 36);
+  char buf[16];
+  out += "{\"vertices\":[";
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Vec3& v = mesh.vertices[i];
+    out += i ? ",[" : "[";
+    out += format_number(v.x());
+    out += ',';
+    out += format_number(v.y());
+    out += ',';
+    out += format_number(v.z());
+    out += ']';
+  }
+  out += "],\"faces\":[";
+  for (size_t i = 0; i < mesh.faces.size(); ++i) {
+    out += i ? ",[" : "[";
+    for (size_t k = 0; k < mesh.faces[i].size(); ++k) {
+      if (k) out += ',';
+      out.append(buf, std::to_chars(buf, buf + sizeof buf, mesh.faces[i][k]).ptr);
+    }
+    out += ']';
+  }
+  out += "]}";
 }
 
 }  // namespace sketchlift::api

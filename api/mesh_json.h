@@ -20,8 +20,10 @@ std::string format_number(double x);
 /// else a double (nlohmann prints the shortest round-trip text).
 nlohmann::ordered_json number_json(double x);
 
-/// `{"vertices": [[x,y,z], ...], "faces": [[a,b,c,d], ...]}` (API.md mesh), keys in that
-/// order, coordinates through number_json. Callers may add fields (e.g. "bone", "uv").
-nlohmann::ordered_json mesh_json(const PolyMesh& mesh);
+/// Appends `{"vertices": [[x,y,z], ...], "faces": [[a,b,c,d], ...]}` (API.md mesh) to `out`,
+/// keys in that order, coordinates as format_number text. Written directly rather than
+/// through a JSON document: a mesh is most of a response, and a 250,000-quad one builds
+/// several times faster this way (docs/design/networks.md).
+void append_mesh_json(std::string& out, const PolyMesh& mesh);
 
 }  // namespace sketchlift::api

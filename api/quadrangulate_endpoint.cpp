@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "api/curves_request.h"
 #include "api/errors.h"
@@ -29,7 +30,6 @@ std::string curve_name(const quad::CurveNetwork& network, const quad::CurveRef& 
 /// adds "diagnostics": {"svg": ...} (docs/design/quad_diagnostics.md).
 std::string response_json(const quad::Quadrangulation& q, double solve_ms, bool diagnostics_svg) {
   ojson out;
-  out["mesh"] = mesh_json(q.mesh);
   ojson patches = ojson::array();
   for (const quad::Patch& p : q.patches) {
     ojson patch;
@@ -66,7 +66,12 @@ std::string response_json(const quad::Quadrangulation& q, double solve_ms, bool 
   stats["solve_ms"] = number_json(std::round(solve_ms * 10) / 10);
   out["stats"] = std::move(stats);
   if (diagnostics_svg) out["diagnostics"]["svg"] = quad_diagnostics_svg(q);
-  return out.dump();
+  // The mesh goes first (API.md order) and is written as text (api/mesh_json.h).
+  std::string text = "{\"mesh\":";
+  append_mesh_json(text, q.mesh);
+  text += ',';
+  text += std::string_view(out.dump()).substr(1);
+  return text;
 }
 
 }  // namespace

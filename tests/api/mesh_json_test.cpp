@@ -18,8 +18,17 @@ TEST(MeshJson, VerticesThenFaces) {
   PolyMesh m;
   m.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1.0 / 3.0, -0.0}};
   m.faces = {{0, 1, 2, 3}};
-  EXPECT_EQ(mesh_json(m).dump(),
-            R"({"vertices":[[0,0,0],[1,0,0],[1,1,0],[0,0.333333333,0]],"faces":[[0,1,2,3]]})");
+  m.faces.push_back({3, 2, 1});
+  std::string text = "prefix ";
+  append_mesh_json(text, m);
+  EXPECT_EQ(text,
+            R"(prefix {"vertices":[[0,0,0],[1,0,0],[1,1,0],[0,0.333333333,0]],"faces":[[0,1,2,3],[3,2,1]]})");
+}
+
+TEST(MeshJson, EmptyMeshIsValidJson) {
+  std::string text;
+  append_mesh_json(text, PolyMesh{});
+  EXPECT_EQ(text, R"({"vertices":[],"faces":[]})");
 }
 
 }  // namespace
