@@ -1,5 +1,6 @@
 // tests/core/quad_test_shapes.h — closed test curves built in code for the quad tests.
 #pragma once
+#include <array>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -68,6 +69,68 @@ inline Polyline3 regular_polygon(int sides, double step = 0.05) {
     c.emplace_back(std::cos(a), std::sin(a), 0);
   }
   return polygon(c, step);
+}
+
+// --- Known-surface cycles (bench/quad_vs_fair_bench.cpp, engineer `baseline`) -------------
+// Boundaries cut from surfaces whose intended shape is known, so a filling can be measured
+// against the surface itself. Each surface is parametrised over the unit square.
+
+struct KnownSurface {
+  const char* name;
+  std::function<Vec3(double, double)> f;
+};
+
+/// Bilinear patch, bicubic height field, saddle, cylinder, sphere and torus pieces (the same
+/// parametrisations as tests/core/cycle_layout_test.cpp).
+inline std::vector<KnownSurface> known_surfaces() {
+  return {
+      {"bilinear",
+       [](double u, double v) {
+         const Vec3 a(0, 0, 0), b(2, 0, 0.5), c(2.2, 1.5, 0), d(0, 1.2, 0.8);
+         return Vec3((1 - u) * (1 - v) * a + u * (1 - v) * b + u * v * c + (1 - u) * v * d);
+       }},
+      {"bicubic",
+       [](double u, double v) {
+         return Vec3(2 * u, 2 * v, 0.3 * u * u * u - 0.4 * v * v * u + 0.2 * v * v * v);
+       }},
+      {"saddle", [](double u, double v) { return Vec3(u, v, (u - 0.5) * (v - 0.5)); }},
+      {"cylinder",
+       [](double u, double v) {
+         const double a = (u - 0.5) * 2.0;
+         return Vec3(std::sin(a), 1.5 * v, std::cos(a));
+       }},
+      {"sphere",
+       [](double u, double v) {
+         const double th = (u - 0.5) * 1.2, ph = (v - 0.5) * 1.2;
+         return Vec3(std::sin(th) * std::cos(ph), std::sin(ph), std::cos(th) * std::cos(ph));
+       }},
+      {"torus",
+       [](double u, double v) {
+         const double a = (u - 0.5) * 1.5, b = (v - 0.5) * 1.5;
+         const double R = 2, r = 0.7;
+         return Vec3((R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a),
+                     r * std::sin(b));
+       }},
+  };
+}
+
+/// Parameter-domain polygon with `sides` corners, counter-clockwise: the whole unit square
+/// for 4 (the patch's own boundary, thesis Fig. 2.4), otherwise the regular polygon inscribed
+/// in the circle of radius 0.48 about (0.5, 0.5) with a horizontal bottom side.
+inline std::vector<std::array<double, 2>> known_domain(int sides) {
+  if (sides == 4) return {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  std::vector<std::array<double, 2>> uv;
+  for (int k = 0; k < sides; ++k) {
+    const double a = 2 * std::numbers::pi * k / sides - std::numbers::pi / 2 - std::numbers::pi / sides;
+    uv.push_back({0.5 + 0.48 * std::cos(a), 0.5 + 0.48 * std::sin(a)});
+  }
+  return uv;
+}
+
+/// The closed boundary of known_domain(sides) mapped onto `s`, sampled every `step` in the
+/// parameter domain.
+inline Polyline3 known_surface_cycle(const KnownSurface& s, int sides, double step = 0.02) {
+  return mapped_polygon(known_domain(sides), s.f, step);
 }
 
 }  // namespace sketchlift::quad::test
