@@ -3,7 +3,9 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <map>
 #include <string>
 
 #include "core/errors.h"
@@ -13,6 +15,11 @@
 
 namespace sketchlift::quad {
 namespace {
+
+/// Added to a pinned bridge side's cost with any segment but its twin (hole_aware_costs).
+constexpr double kPinned = 1e3;
+/// Added to the cost of a pair whose strip would cross a hole (hole_aware_costs).
+constexpr double kThroughHole = 10;
 
 Vec3 vector_area(const Polyline3& p) {
   Vec3 a = Vec3::Zero();
@@ -147,6 +154,85 @@ bool bridge_crosses(const Vec3& a, const Vec3& b, const std::vector<const Polyli
   return false;
 }
 
+/// The costs of the bridged cycle's segments, made aware of the holes (thesis 3.4 "proceeds
+/// as usual on the resulting single cycle"; the cycle alone does not know where the holes are).
+/// - Pinned bridge: the two sides of a bridge are one curve of the face, walked once each
+///   way, so a poly-chord entering through one side leaves through the other (after welding
+///   it is a ring round the hole). Their c_ij means nothing (coincident segments facing away
+///   from each other), so they get cost 0 between them and kPinned added to every other
+///   cost of theirs: each is the other's first choice and everyone's last, so every stable
+///   matching pairs them and the rest is matched on its own costs.
+/// - Through a hole: a pair whose strip of quads would have to cross a hole (the straight
+///   line between the two segments' middle points meets a hole's edge) gets kThroughHole
+///   added, above any real c_ij (< 1 + pi w_b), so it is taken only when nothing else is left
+///   and refinement cuts segments to avoid it.
+/// Segments are recognised by their end and middle points, which survive refinement (the
+/// sides are locked), snapping and sub-cycle splits. Deterministic.
+std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> hole_aware_costs(
+    const std::vector<std::array<Vec3, 2>>& bridges, const std::vector<Polyline3>& holes, const Vec3& normal,
+    double tolerance) {
+  return [=](const std::vector<SegmentShape>& shapes, Eigen::MatrixXd& cost) {
+    const int n = static_cast<int>(shapes.size());
+    auto find = [&](const Vec3& from, const Vec3& to) {
+      for (int k = 0; k < n; ++k)
+        if ((shapes[static_cast<size_t>(k)].start - from).norm() <= tolerance &&
+            (shapes[static_cast<size_t>(k)].end - to).norm() <= tolerance)
+          return k;
+      return -1;
+    };
+    std::vector<char> pinned(static_cast<size_t>(n), 0);
+    std::vector<std::array<int, 2>> twins;
+    for (const auto& br : bridges) {
+      const int a = find(br[0], br[1]), b = find(br[1], br[0]);
+      if (a < 0 || b < 0) continue;  // a sub-cycle holding one side only
+      pinned[static_cast<size_t>(a)] = pinned[static_cast<size_t>(b)] = 1;
+      twins.push_back({a, b});
+    }
+    std::vector<const Polyline3*> loops;
+    for (const Polyline3& h : holes) loops.push_back(&h);
+    auto middle = [&](int k) {
+      const Polyline3& p = shapes[static_cast<size_t>(k)].samples;
+      return p[p.size() / 2];
+    };
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) {
+        if (pinned[static_cast<size_t>(i)] || pinned[static_cast<size_t>(j)]) continue;
+        if (bridge_crosses(middle(i), middle(j), loops, normal)) cost(i, j) = cost(j, i) = kThroughHole + cost(i, j);
+      }
+    for (const auto& [a, b] : twins) {
+      for (int k = 0; k < n; ++k) {
+        if (k == a || k == b) continue;
+        for (int s : {a, b}) cost(s, k) = cost(k, s) = kPinned + cost(s, k);
+      }
+      cost(a, b) = cost(b, a) = 0;
+    }
+  };
+}
+
+/// Interior edges whose two quads face opposite ways (normals (p2-p0) x (p3-p1) with a
+/// negative dot product): a layout folded over itself. The scaled Jacobian alone misses it,
+/// since it measures each quad against its own normal.
+int folded_edges(const PolyMesh& mesh) {
+  std::vector<Vec3> normal;
+  normal.reserve(mesh.faces.size());
+  for (const auto& f : mesh.faces) {
+    const auto& v = mesh.vertices;
+    normal.push_back(f.size() == 4 ? Vec3((v[f[2]] - v[f[0]]).cross(v[f[3]] - v[f[1]]))
+                                   : Vec3((v[f[1]] - v[f[0]]).cross(v[f[2]] - v[f[0]])));
+  }
+  std::map<std::pair<int, int>, int> first;
+  int folds = 0;
+  for (size_t i = 0; i < mesh.faces.size(); ++i) {
+    const auto& f = mesh.faces[i];
+    for (size_t k = 0; k < f.size(); ++k) {
+      const auto key = std::minmax(f[k], f[(k + 1) % f.size()]);
+      const auto [it, fresh] = first.emplace(key, static_cast<int>(i));
+      if (!fresh && normal[static_cast<size_t>(it->second)].dot(normal[i]) < 0) ++folds;
+    }
+  }
+  return folds;
+}
+
 }  // namespace
 
 BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Polyline3>& holes,
@@ -197,13 +283,13 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
     });
     std::vector<const Polyline3*> obstacles = {&out.loop, &hole};
     for (size_t g = h + 1; g < holes.size(); ++g) obstacles.push_back(&holes[g]);
-    int bi = -1, bj = -1;
+    int bi = -1;
     size_t pa = 0, pb = 0;
     double d2 = std::numeric_limits<double>::infinity();
     for (const auto& cand : candidates) {
       const auto [p, q, d] = shortest_bridge(a, b, out.loop, hole, on_bridge, cand[0], cand[1]);
       if (!std::isfinite(d) || bridge_crosses(out.loop[p], hole[q], obstacles, normal)) continue;
-      bi = cand[0]; bj = cand[1]; pa = p; pb = q; d2 = d;
+      bi = cand[0]; pa = p; pb = q; d2 = d;
       break;
     }
     if (bi < 0) throw Unsolvable(where, "no straight bridge from this hole to the face crosses no other loop");
@@ -258,43 +344,45 @@ HoledMesh quadrangulate_with_holes(const Polyline3& outer, const std::vector<Pol
   CycleLayoutOptions lo;
   lo.segmentation = outer_scaled(options.segmentation, loop_length(outer), loop_length(out.bridged.loop));
   lo.locked_segments = out.bridged.bridge_sides;
+  lo.refinement.adjust_costs =
+      hole_aware_costs(out.bridged.bridges, holes, vector_area(outer), 1e-9 * diagonal(outer));
   out.layout = cycle_layout(out.bridged.loop, out.bridged.joins, lo, deadline);
   const double diam = diagonal(outer);
   const double h = edge_length > 0 && std::isfinite(edge_length) ? edge_length : diam / 50.0;
   std::vector<int> intervals = chord_intervals(out.layout, h);
-  // The two sides of a bridge take one interval count (the larger of their chords'), so
-  // their samples coincide and weld: a chord's count is free, raising one stays consistent.
-  const ClosedCurve curve = make_closed_curve(out.bridged.loop);
-  auto chord_at = [&](int sample) {
-    const double x = curve.arc[static_cast<size_t>(sample)];
-    const double len = curve.length();
-    for (int k = 0; k < out.layout.segments(); ++k) {
-      const double d = std::abs(out.layout.segmentation.start(k) - x);
-      if (d > 1e-9 * len && std::abs(d - len) > 1e-9 * len) continue;
-      for (size_t e = 0; e < out.layout.curves.size(); ++e)
-        if (out.layout.curve_segment[e] == k) return out.layout.curve_chord[e];
+  // Both sides of a bridge must take one interval count so that their samples coincide
+  // and weld. Pinned to each other, they are crossed by one poly-chord and get that for
+  // free; a sub-cycle split may still have given them separate chords, then the larger count
+  // is taken for both (a chord's count is free: raising one keeps every patch consistent).
+  auto chord_of = [&](const Vec3& from, const Vec3& to) {
+    const double tol = 1e-9 * diam;
+    for (size_t e = 0; e < out.layout.curves.size(); ++e) {
+      const Polyline3& c = out.layout.curves[e];
+      if (out.layout.curve_segment[e] >= 0 && (c.front() - from).norm() <= tol && (c.back() - to).norm() <= tol)
+        return out.layout.curve_chord[e];
     }
-    throw Unsolvable("/holes", "a bridge did not stay one segment of the layout");
+    throw Unsolvable("/holes", "a bridge did not stay one curve of the layout");
   };
-  for (size_t s = 0; s + 1 < out.bridged.bridge_sides.size(); s += 2) {
-    const int c0 = chord_at(out.bridged.bridge_sides[s][0]), c1 = chord_at(out.bridged.bridge_sides[s + 1][0]);
-    const int n = std::max(intervals[static_cast<size_t>(c0)], intervals[static_cast<size_t>(c1)]);
-    intervals[static_cast<size_t>(c0)] = intervals[static_cast<size_t>(c1)] = n;
-  }
-  // Equalising may need another pass when chords are shared between bridges.
-  for (size_t s = 0; s + 1 < out.bridged.bridge_sides.size(); s += 2) {
-    const int c0 = chord_at(out.bridged.bridge_sides[s][0]), c1 = chord_at(out.bridged.bridge_sides[s + 1][0]);
-    if (intervals[static_cast<size_t>(c0)] != intervals[static_cast<size_t>(c1)])
-      throw Unsolvable("/holes", "the two sides of a bridge could not take one interval count");
-  }
+  for (int pass = 0; pass < 2; ++pass)
+    for (const auto& br : out.bridged.bridges) {
+      const size_t c0 = static_cast<size_t>(chord_of(br[0], br[1]));
+      const size_t c1 = static_cast<size_t>(chord_of(br[1], br[0]));
+      if (pass == 1 && intervals[c0] != intervals[c1])
+        throw Unsolvable("/holes", "the two sides of a bridge could not take one interval count");
+      intervals[c0] = intervals[c1] = std::max(intervals[c0], intervals[c1]);
+    }
   const PolyMesh mesh = mesh_cycle_layout(out.layout, intervals);
   out.mesh = weld_vertices(mesh, 1e-7 * diam).mesh;
   // Never hand back a folded or cracked answer.
   const MeshCheck check = check_mesh(out.mesh);
   const double min_jacobian = quad_quality(out.mesh).min;
+  const int folds = folded_edges(out.mesh);
   if (!check.watertight || check.boundary_loops != 1 + static_cast<int>(holes.size()))
     throw Unsolvable("/holes", "the face with holes did not mesh into one welded surface with " +
                                    std::to_string(1 + holes.size()) + " boundary loops");
+  if (folds > 0)
+    throw Unsolvable("/holes", "the layout of the face with holes folds over itself (" + std::to_string(folds) +
+                                   " edges between quads facing opposite ways); not supported for this face yet");
   if (!(min_jacobian > 0))
     throw Unsolvable("/holes", "the layout of the face with holes folds (minimum scaled Jacobian " +
                                    std::to_string(min_jacobian) + "); not supported yet");

@@ -18,10 +18,12 @@ MatchedSegmentation evaluate(const ClosedCurve& curve, const Segmentation& seg, 
   m.shapes = segment_shapes(curve, seg, options.cost);
   m.directions = initial_bridge_directions(m.shapes, options.cost);
   m.cost = matching_costs(m.shapes, m.directions, diameter, options.cost, cache);
+  if (options.adjust_costs) options.adjust_costs(m.shapes, m.cost);
   StableMatching sm = stable_matching(m.cost, options.matching);
   for (int round = 0; round < options.direction_updates && !sm.odd_party; ++round) {
     m.directions = update_bridge_directions(m.shapes, m.directions, sm.partner, m.cost, options.cost);
     m.cost = matching_costs(m.shapes, m.directions, diameter, options.cost, cache);
+    if (options.adjust_costs) options.adjust_costs(m.shapes, m.cost);
     sm = stable_matching(m.cost, options.matching);
   }
   int splittable = 0;

@@ -1,6 +1,7 @@
 // core/quad/segmentation_refinement.h — interleaved segmentation and matching (thesis 3.2.1).
 #pragma once
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "core/deadline.h"
@@ -29,6 +30,10 @@ struct RefinementOptions {
   /// Targeted cuts of segment i consider only this many k (those preferring i most); the
   /// thesis tries all, which is quadratic in the segment count per iteration. Ours.
   int targeted_per_segment = 2;
+  /// Called on every cost matrix before it is matched (after matching_costs and after each
+  /// direction update). Faces with holes use it to pin the two sides of a bridge to each
+  /// other (core/quad/interior_loops.h). Unset: costs as computed. Ours.
+  std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> adjust_costs;
 };
 
 /// A segmentation with its bridge directions, costs and stable matching.

@@ -5,8 +5,12 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <map>
+#include <numbers>
 
 #include "core/errors.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/quad_quality.h"
 #include "core/quad/closed_curve.h"
 #include "quad_test_shapes.h"
 
@@ -98,17 +102,179 @@ TEST(InteriorLoops, LockedBridgeSidesStayOneSegmentEach) {
   }
 }
 
-TEST(InteriorLoops, FoldedOrUnmatchedLayoutsAreRefusedNotReturned) {
-  // Known limitation: these faces do not yet give a fold-free layout (docs/design/quad_holes.md);
-  // the mesher says so instead of returning inverted quads.
-  const Polyline3 outer = polygon2({{0, 0}, {3, 0}, {3, 3}, {0, 3}});
-  EXPECT_THROW(quadrangulate_with_holes(outer, {polygon2({{0.8, 1}, {1.8, 1}, {1.8, 2}, {0.8, 2}})}, 0.1, {},
-                                        Deadline::never()),
-               Unsolvable);
-  EXPECT_THROW(quadrangulate_with_holes(outer, {polygon2({{1, 1}, {2, 1}, {2, 2}, {1, 2}})}, 0.1, {},
-                                        Deadline::never()),
-               Unsolvable);
+// ---- meshing faces with holes -----------------------------------------------------------
+
+/// A planar face: outer loop and holes in the z = 0 plane, then moved rigidly into a tilted
+/// plane (so "planar" is not just "z = 0").
+struct Face {
+  Polyline3 outer;
+  std::vector<Polyline3> holes;
+  double area = 0;  ///< outer area minus the holes' areas
+};
+
+const Eigen::Isometry3d& tilt() {
+  static const Eigen::Isometry3d t = [] {
+    Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+    m.rotate(Eigen::AngleAxisd(0.6, Vec3(1, 2, 0.5).normalized()));
+    m.pretranslate(Vec3(0.3, -1.2, 2.0));
+    return m;
+  }();
+  return t;
 }
+
+Face tilted(const Polyline3& outer, const std::vector<Polyline3>& holes) {
+  Face f;
+  f.area = std::abs(signed_area_z(outer));
+  for (const Polyline3& h : holes) f.area -= std::abs(signed_area_z(h));
+  auto move = [](Polyline3 p) {
+    for (Vec3& x : p) x = tilt() * x;
+    return p;
+  };
+  f.outer = move(outer);
+  for (const Polyline3& h : holes) f.holes.push_back(move(h));
+  return f;
+}
+
+Polyline3 ellipse(double cx, double cy, double rx, double ry, int n) {
+  Polyline3 out;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * std::numbers::pi * k / n;
+    out.emplace_back(cx + rx * std::cos(a), cy + ry * std::sin(a), 0);
+  }
+  return out;
+}
+
+/// A "D": a straight stem at x = x0 from y0 - ry to y0 + ry and a half ellipse bowing right.
+Polyline3 letter_d(double x0, double y0, double rx, double ry, double step) {
+  Polyline3 out;
+  const int stem = static_cast<int>(std::ceil(2 * ry / step));
+  for (int k = 0; k < stem; ++k) out.emplace_back(x0, y0 + ry - 2 * ry * k / stem, 0);
+  const int bow = static_cast<int>(std::ceil(std::numbers::pi * 0.5 * (rx + ry) / step));
+  for (int k = 0; k < bow; ++k) {
+    const double a = -std::numbers::pi / 2 + std::numbers::pi * k / bow;
+    out.emplace_back(x0 + rx * std::cos(a), y0 + ry * std::sin(a), 0);
+  }
+  return out;
+}
+
+std::map<std::string, Face> faces() {
+  std::map<std::string, Face> f;
+  const Polyline3 square = polygon2({{0, 0}, {3, 0}, {3, 3}, {0, 3}});
+  f["centred_square"] = tilted(square, {polygon2({{1, 1}, {2, 1}, {2, 2}, {1, 2}})});
+  f["off_centre_square"] = tilted(square, {polygon2({{0.8, 1}, {1.8, 1}, {1.8, 2}, {0.8, 2}})});
+  f["circle_in_square"] = tilted(square, {ellipse(1.5, 1.5, 0.7, 0.7, 96)});
+  f["annulus"] = tilted(ellipse(0, 0, 1.5, 1.5, 160), {ellipse(0, 0, 0.7, 0.7, 96)});
+  f["two_holes"] = tilted(polygon2({{0, 0}, {5, 0}, {5, 3}, {0, 3}}),
+                          {polygon2({{1, 1}, {2, 1}, {2, 2}, {1, 2}}), polygon2({{3, 1}, {4, 1}, {4, 2}, {3, 2}})});
+  f["letter_o"] = tilted(ellipse(0, 0, 1.1, 1.6, 160), {ellipse(0, 0, 0.55, 1.0, 100)});
+  f["letter_d"] = tilted(letter_d(0, 1.5, 2.0, 1.5, 0.05), {letter_d(0.6, 1.5, 0.9, 0.8, 0.05)});
+  f["letter_a"] = tilted(polygon2({{0, 0}, {0.9, 0}, {1.15, 0.9}, {1.85, 0.9}, {2.1, 0}, {3, 0}, {1.9, 4}, {1.1, 4}}),
+                         {polygon2({{1.3, 1.6}, {1.7, 1.6}, {1.5, 2.8}})});
+  return f;
+}
+
+double distance_to_polyline(const Vec3& x, const Polyline3& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < p.size(); ++k) {
+    const Vec3& a = p[k];
+    const Vec3& b = p[(k + 1) % p.size()];
+    const double t = std::clamp((x - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + t * (b - a) - x).norm());
+  }
+  return best;
+}
+
+class HoledFace : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(HoledFace, MeshesWatertightUnfoldedAndWelded) {
+  const Face face = faces().at(GetParam());
+  const HoledMesh r = quadrangulate_with_holes(face.outer, face.holes, 0.1, {}, Deadline::never());
+  const PolyMesh& m = r.mesh;
+  const MeshCheck check = check_mesh(m);
+  const QuadQuality q = quad_quality(m);
+  std::cout << GetParam() << ": segments " << r.layout.segments() << " patches " << r.layout.patches.size()
+            << " quads " << m.faces.size() << " min SJ " << q.min << " mean " << q.mean
+            << " loops " << check.boundary_loops << "\n";
+  EXPECT_TRUE(check.watertight);
+  EXPECT_EQ(check.boundary_loops, 1 + static_cast<int>(face.holes.size()));
+  EXPECT_GT(q.min, 0.0);
+  EXPECT_EQ(q.quads, static_cast<int>(m.faces.size()));
+  // Quad count: between the face's area over h^2 and three times that (the chords take the
+  // longest curve they cross; measured: 1800, 1920, 768, 860 for h = 0.1).
+  EXPECT_GE(static_cast<double>(m.faces.size()), face.area / 0.01);
+  EXPECT_LE(static_cast<double>(m.faces.size()), 3 * face.area / 0.01);
+  // The bridge is a ring of the layout: its two sides are one pair.
+  for (const auto& br : r.bridged.bridges) {
+    int pairs = 0;
+    for (const auto& pr : r.layout.pairs) {
+      auto at = [&](int k, const Vec3& x) {
+        return (r.layout.boundary.at(r.layout.segmentation.start(k)) - x).norm() < 1e-9;
+      };
+      pairs += (at(pr[0], br[0]) && at(pr[1], br[1])) || (at(pr[0], br[1]) && at(pr[1], br[0]));
+    }
+    EXPECT_EQ(pairs, 1);
+  }
+  // Planar input: every vertex on the plane; every quad faces the same way; the quads tile
+  // the face exactly once (their area is the face's: no overlap, nothing filled in the holes).
+  const Vec3 n = tilt().linear() * Vec3::UnitZ(), o = tilt().translation();
+  double area = 0, off_plane = 0;
+  int backwards = 0;
+  for (const Vec3& x : m.vertices) off_plane = std::max(off_plane, std::abs((x - o).dot(n)));
+  for (const auto& f : m.faces) {
+    const Vec3 fa = 0.5 * (m.vertices[f[2]] - m.vertices[f[0]]).cross(m.vertices[f[3]] - m.vertices[f[1]]);
+    backwards += fa.dot(n) <= 0;
+    area += fa.dot(n);
+  }
+  EXPECT_LT(off_plane, 1e-9);
+  EXPECT_EQ(backwards, 0) << "quads facing against the plane's normal (a fold)";
+  EXPECT_NEAR(area, face.area, 1e-3 * face.area);
+  // Boundary interpolated: every vertex of a boundary edge lies on the outer loop or a hole;
+  // and none lies inside a bridge (both sides welded into interior vertices).
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& f : m.faces)
+    for (size_t k = 0; k < f.size(); ++k) {
+      const int a = f[k], b = f[(k + 1) % f.size()];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  int boundary_vertices = 0;
+  for (const auto& [e, count] : uses) {
+    if (count != 1) continue;
+    for (int v : {e.first, e.second}) {
+      const Vec3& x = m.vertices[static_cast<size_t>(v)];
+      double d = distance_to_polyline(x, face.outer);
+      for (const Polyline3& h : face.holes) d = std::min(d, distance_to_polyline(x, h));
+      EXPECT_LT(d, 1e-9);
+      for (const auto& br : r.bridged.bridges) {
+        const double t = (x - br[0]).dot(br[1] - br[0]) / (br[1] - br[0]).squaredNorm();
+        if (t > 1e-6 && t < 1 - 1e-6) EXPECT_GT((br[0] + t * (br[1] - br[0]) - x).norm(), 1e-7);
+      }
+      ++boundary_vertices;
+    }
+  }
+  EXPECT_GT(boundary_vertices, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, HoledFace,
+                         ::testing::Values("centred_square", "off_centre_square", "annulus", "letter_d"),
+                         [](const auto& info) { return std::string(info.param); });
+
+class RefusedHoledFace : public ::testing::TestWithParam<const char*> {};
+
+// Known limitation (docs/design/quad_holes.md): these layouts fold; the mesher says so
+// (Unsolvable at /holes) instead of returning overlapping quads.
+TEST_P(RefusedHoledFace, IsUnsolvableNotFolded) {
+  const Face face = faces().at(GetParam());
+  try {
+    quadrangulate_with_holes(face.outer, face.holes, 0.1, {}, Deadline::never());
+    ADD_FAILURE() << "expected Unsolvable";
+  } catch (const Unsolvable& e) {
+    EXPECT_EQ(e.where().front().pointer, "/holes");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, RefusedHoledFace,
+                         ::testing::Values("circle_in_square", "two_holes", "letter_o", "letter_a"),
+                         [](const auto& info) { return std::string(info.param); });
 
 TEST(InteriorLoops, DegenerateHolesAreInvalidInput) {
   const Polyline3 outer = polygon2({{0, 0}, {3, 0}, {3, 3}, {0, 3}});
