@@ -10,6 +10,8 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -42,6 +44,7 @@ Polyline3 validated(const Polyline3& boundary, const FairHoleFillingOptions& o) 
     throw InvalidInput("/fairing_continuity", "must be 0, 1 or 2");
   if (!(o.planar_tolerance >= 0.0) || !std::isfinite(o.planar_tolerance))
     throw InvalidInput("/planar_tolerance", "must be a finite number >= 0");
+  if (!(o.max_excursion > 0.0)) throw InvalidInput("/max_excursion", "must be > 0");
   for (size_t i = 0; i < boundary.size(); ++i)
     if (!boundary[i].allFinite())
       throw InvalidInput("/boundary/" + std::to_string(i), "point is not finite");
@@ -73,19 +76,29 @@ Mesh::Halfedge_index boundary_only_mesh(const Polyline3& loop, Mesh& m) {
   return h[0];
 }
 
-double diagonal(const Polyline3& loop) {
-  Vec3 lo = loop.front(), hi = lo;
-  for (const Vec3& p : loop) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
+struct Box {
+  Vec3 lo, hi;
+  double diagonal() const { return (hi - lo).norm(); }
+  /// Distance from p to the box (0 inside).
+  double distance(const Vec3& p) const {
+    return (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
   }
-  return (hi - lo).norm();
+};
+
+Box box(const Polyline3& loop) {
+  Box b{loop.front(), loop.front()};
+  for (const Vec3& p : loop) {
+    b.lo = b.lo.cwiseMin(p);
+    b.hi = b.hi.cwiseMax(p);
+  }
+  return b;
 }
 
 }  // namespace
 
 FairHoleFilling fair_hole_filling(const Polyline3& boundary, const FairHoleFillingOptions& options) {
   const Polyline3 loop = validated(boundary, options);
+  const Box bounds = box(loop);
   Mesh m;
   const Mesh::Halfedge_index border = boundary_only_mesh(loop, m);
 
@@ -100,7 +113,7 @@ FairHoleFilling fair_hole_filling(const Polyline3& boundary, const FairHoleFilli
           .fairing_continuity(options.fairing_continuity)
           .use_delaunay_triangulation(options.use_delaunay_3d)
           .use_2d_constrained_delaunay_triangulation(options.try_planar_cdt)
-          .threshold_distance(options.planar_tolerance * diagonal(loop))
+          .threshold_distance(options.planar_tolerance * bounds.diagonal())
           .visitor(visitor));
   if (faces.empty())
     throw Unsolvable("/boundary", "CGAL hole filling found no triangulation of the boundary");
@@ -115,7 +128,15 @@ FairHoleFilling fair_hole_filling(const Polyline3& boundary, const FairHoleFilli
   for (Mesh::Vertex_index v : m.vertices()) {
     const K::Point_3& p = m.point(v);
     out.mesh.vertices.emplace_back(p.x(), p.y(), p.z());
+    out.excursion = std::max(out.excursion, bounds.distance(out.mesh.vertices.back()));
   }
+  out.excursion /= bounds.diagonal();
+  if (!(out.excursion <= options.max_excursion))
+    throw Unsolvable("/boundary", "CGAL fairing diverged (a vertex lies " +
+                                      std::to_string(out.excursion) +
+                                      " boundary diagonals outside the boundary's box): with "
+                                      "only the boundary fixed, fairing_continuity >= 1 is "
+                                      "ill-posed; fairing_continuity 0 is not");
   for (Mesh::Face_index f : m.faces()) {
     Eigen::Vector3i t;
     int k = 0;

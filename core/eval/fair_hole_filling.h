@@ -39,6 +39,12 @@ struct FairHoleFillingOptions {
   /// Use the 3D Delaunay search space (`use_delaunay_triangulation`, CGAL default true);
   /// false goes straight to the cubic search.
   bool use_delaunay_3d = true;
+  /// Divergence guard: the fill is refused (Unsolvable) when a vertex lies farther than this
+  /// many boundary bounding-box diagonals outside the boundary's box. Not a CGAL option: with
+  /// only the boundary fixed, the bi-Laplace system of fairing_continuity 1 has no tangent
+  /// condition and is near-singular on finely sampled boundaries; CGAL still reports success
+  /// (measured: the unit saddle square with 50 samples a side ends 16 units away).
+  double max_excursion = 0.5;
 };
 
 /// The filled hole: `mesh` holds the boundary points first (same order and coordinates as
@@ -48,6 +54,8 @@ struct FairHoleFilling {
   TriangleMesh mesh;
   bool faired = false;  ///< CGAL's fairing solve succeeded (else: refined, unfaired patch)
   HoleTriangulation triangulation = HoleTriangulation::delaunay_3d;
+  /// Largest distance of a vertex outside the boundary's bounding box / its diagonal.
+  double excursion = 0.0;
 };
 
 /// Fills the closed polyline `boundary` (closed implicitly; a repeated first point at the end
@@ -55,7 +63,8 @@ struct FairHoleFilling {
 /// CGAL::Polygon_mesh_processing::triangulate_refine_and_fair_hole on it. Boundary edges are
 /// never split. Throws InvalidInput (pointer "/boundary[/i]") for fewer than 3 points,
 /// non-finite or repeated consecutive points, or a bad option; Unsolvable when CGAL finds no
-/// triangulation (e.g. all points collinear). Deterministic.
+/// triangulation (e.g. all points collinear) or the fairing diverged (max_excursion).
+/// Deterministic.
 FairHoleFilling fair_hole_filling(const Polyline3& boundary,
                                   const FairHoleFillingOptions& options = {});
 

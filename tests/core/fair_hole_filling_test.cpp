@@ -129,6 +129,7 @@ TEST(FairHoleFilling, SaddleBoundaryIsFilledCloseToTheSaddle) {
     o.fairing_continuity = order;
     const FairHoleFilling fill = fair_hole_filling(loop, o);
     EXPECT_TRUE(fill.faired);
+    EXPECT_LT(fill.excursion, 1e-9);  // the saddle lies inside its boundary's box
     EXPECT_NE(fill.triangulation, HoleTriangulation::planar_cdt);  // not planar (z range 0.5)
     expect_interpolating_disc(fill, loop);
     double worst = 0;
@@ -143,6 +144,24 @@ TEST(FairHoleFilling, SaddleBoundaryIsFilledCloseToTheSaddle) {
     for (const auto& t : fill.mesh.triangles) sharpest = std::min(sharpest, min_angle(fill.mesh, t));
     EXPECT_GT(sharpest, 0.05) << "degenerate triangle, order " << order;  // measured 0.12, 2.1
   }
+}
+
+TEST(FairHoleFilling, BiLaplaceOnAFinelySampledBareBoundaryDivergesAndIsRefused) {
+  // The same saddle with 50 samples a side: CGAL's order-1 solve "succeeds" with vertices
+  // ~16 units away (only positions are fixed, no tangents), so it is reported as Unsolvable;
+  // the Laplace fill (order 0) of the same boundary is fine.
+  const auto f = [](double u, double v) { return Vec3(u, v, (u - 0.5) * (v - 0.5)); };
+  const Polyline3 loop = test::mapped_square(f, 50);
+  EXPECT_THROW(fair_hole_filling(loop), Unsolvable);
+  FairHoleFillingOptions o;
+  o.max_excursion = 1e9;
+  EXPECT_GT(fair_hole_filling(loop, o).excursion, 1.0);
+  o = {};
+  o.fairing_continuity = 0;
+  const FairHoleFilling lap = fair_hole_filling(loop, o);
+  EXPECT_LT(lap.excursion, 1e-9);
+  for (const Vec3& v : lap.mesh.vertices)
+    EXPECT_LT(std::abs(v.z() - (v.x() - 0.5) * (v.y() - 0.5)), 0.005);
 }
 
 TEST(FairHoleFilling, RepeatedClosingPointIsDropped) {
