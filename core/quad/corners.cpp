@@ -68,7 +68,14 @@ Corners find_corners(const Polyline3& loop, const std::vector<int>& joins,
   const LoopArc la(loop);
   const double len = la.length();
   if (!(len > 0)) return out;
-  const double window = options.window * len;
+  std::vector<double> spacing;
+  spacing.reserve(n);
+  for (size_t k = 0; k < n; ++k) spacing.push_back(la.arc[k + 1] - la.arc[k]);
+  std::nth_element(spacing.begin(), spacing.begin() + static_cast<std::ptrdiff_t>(n / 2), spacing.end());
+  // Floored by the sample spacing, but never past a tenth of the loop (a coarse polygon's
+  // corners are its vertices; a window of two sides would measure across the polygon).
+  const double window =
+      std::max(options.window * len, std::min(options.min_window_spacings * spacing[n / 2], 0.1 * len));
   const double join_window = options.join_window * window;
 
   struct Candidate {

@@ -17,6 +17,12 @@ struct CornerOptions {
   /// loop's length. Wide enough to average out sketching noise, narrow enough to separate
   /// corners: two corners closer than this are merged (non-maximum suppression).
   double window = 0.02;
+  /// Lower bound of that half-width in median sample spacings of the loop. Ours: a short
+  /// loop of a densely sketched network holds only ~10-20 samples, so 2% of its length is
+  /// less than one spacing; the turn is then the bare vertex angle and neighbouring samples
+  /// of one corner escape the suppression, giving segments shorter than a sample (the
+  /// shared car/boat networks; docs/design/networks.md).
+  double min_window_spacings = 2;
   /// Window at curve joins, as a fraction of `window` (and at most half of either curve
   /// meeting there): joins are where designers put corners, so they are tested with a tighter
   /// window, win over nearby non-join candidates, and two turning joins suppress each other
@@ -39,7 +45,10 @@ std::vector<double> turning_angles(const Polyline3& loop, double window);
 /// Corners of the closed polyline `loop`: samples turning by more than the threshold, plus
 /// the curve joins in `joins` (sample indices) whose tangents turn by more than it, after
 /// non-maximum suppression within the window (joins first, then larger turns, then lower
-/// index). Thesis 3.2.1, initial segmentation. Deterministic.
+/// index). The window is options.window x the loop length, at least
+/// options.min_window_spacings median sample spacings (but at most a tenth of the
+/// loop). Thesis 3.2.1, initial segmentation.
+/// Deterministic.
 Corners find_corners(const Polyline3& loop, const std::vector<int>& joins,
                      const CornerOptions& options);
 

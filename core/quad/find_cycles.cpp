@@ -285,6 +285,34 @@ double polyline_length(const Polyline3& p) {
   return l;
 }
 
+/// Width of a closed loop of points: the median over its samples p of the distance to the
+/// nearest sample q "across" the loop (their separation along the loop exceeds 1.5 x their
+/// distance, so q is not p's neighbour along a smooth or cornered stretch). About the width
+/// of a strip, the side of a square; samples with nothing across (corners) are skipped.
+/// O(n^2); checks the deadline per sample.
+double loop_width(const Polyline3& loop, const Deadline& deadline) {
+  const std::size_t n = loop.size();
+  if (n < 3) return 0;
+  std::vector<double> arc(n + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) arc[k + 1] = arc[k] + (loop[(k + 1) % n] - loop[k]).norm();
+  const double len = arc[n];
+  std::vector<double> across;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i % 64 == 0) deadline.check("cycles");
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < n; ++j) {
+      const double d = (loop[i] - loop[j]).norm();
+      if (d >= best) continue;
+      const double a = std::abs(arc[i] - arc[j]);
+      if (std::min(a, len - a) > 1.5 * d) best = d;
+    }
+    if (std::isfinite(best)) across.push_back(best);
+  }
+  if (across.empty()) return 0;
+  std::nth_element(across.begin(), across.begin() + static_cast<std::ptrdiff_t>(across.size() / 2), across.end());
+  return across[across.size() / 2];
+}
+
 }  // namespace
 
 CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& options,
@@ -645,6 +673,7 @@ CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& op
   };
   std::vector<Cycle> cycles;
   std::set<std::vector<int>> seen_edge_sets;
+  int thin = 0;
   for (const Face& f : faces) {
     double turning = 0;
     for (std::size_t i = 0; i < f.steps.size(); ++i) {
@@ -689,6 +718,19 @@ CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& op
     for (const auto& step : f.steps) key.push_back(step.first);
     std::sort(key.begin(), key.end());
     if (!seen_edge_sets.insert(key).second) continue;
+    // A face narrower than the snapping distance is two strokes drawn along each other (an
+    // over-traced edge), joined at a few contacts: a sliver, not a surface to mesh.
+    if (options.min_width > 0) {
+      Polyline3 loop;
+      for (const auto& [e, rev] : f.steps) {
+        const auto& p = edges[e].points;
+        for (std::size_t k = 0; k + 1 < p.size(); ++k) loop.push_back(rev ? p[p.size() - 1 - k] : p[k]);
+      }
+      if (loop_width(loop, deadline) < options.min_width * tol) {
+        ++thin;
+        continue;
+      }
+    }
     Cycle cycle;
     for (const auto& [e, rev] : f.steps) cycle.push_back({e, rev});
     cycles.push_back(std::move(cycle));
@@ -697,12 +739,15 @@ CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& op
     throw InvalidInput("/curves",
                        "the curves form no closed cycle (ends closer than " +
                            std::to_string(tol) + " were joined; " + std::to_string(dropped) +
-                           " dangling curve" + (dropped == 1 ? "" : "s") + " dropped)");
+                           " dangling curve" + (dropped == 1 ? "" : "s") + " dropped, " +
+                           std::to_string(thin) + " sliver face" + (thin == 1 ? "" : "s") +
+                           " narrower than that left out)");
 
   // The output network: live edges, named after their source curve.
   CycleSearch out;
   out.snapped_endpoints = snapped;
   out.dropped_dangling = dropped;
+  out.dropped_thin = thin;
   std::vector<int> new_index(edges.size(), -1);
   std::set<std::string> taken;
   for (const Curve& c : network.curves) taken.insert(c.id);

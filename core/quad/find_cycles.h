@@ -15,6 +15,12 @@ struct FindCyclesOptions {
   /// bounding-box diagonal (sketched crossings pass within half a spacing; the thesis
   /// merges vertices within 5 x the minimum spacing, 3.3, which is too eager for crossings).
   double snap_tolerance = 0;
+  /// Faces narrower than this many snap tolerances are left out (<= 0: keep all). Width
+  /// is the median distance from a boundary sample to the boundary across the face. Two
+  /// strokes sketched along each other within the tolerance (an over-traced edge) are
+  /// joined at their contacts and bound slivers between them; on the shared car, boat and
+  /// spaceship networks those measure 0.15-0.97 tolerances, real faces >= 1.02. Ours.
+  double min_width = 1.0;
 };
 
 /// The network after snapping, splitting and cycle tracing.
@@ -25,13 +31,15 @@ struct CycleSearch {
   CurveNetwork network;
   int snapped_endpoints = 0;  ///< curve ends moved onto a junction they nearly touched
   int dropped_dangling = 0;   ///< curves removed because they lead to an open end
+  int dropped_thin = 0;       ///< faces left out as narrower than options.min_width
 };
 
 /// Snaps nearly touching curve ends into junctions, splits curves at T-junctions, drops
 /// dangling chains, then traces the face cycles of the network (a rotation system about
 /// local normals at each junction; every curve bounds at most two cycles). A traced face is
 /// kept when its boundary turns left in total about the normals (the outer face of an open
-/// sheet turns right and is left out); a loop traced on both sides is kept once.
+/// sheet turns right and is left out); a loop traced on both sides is kept once; slivers
+/// narrower than options.min_width tolerances are left out.
 /// `network.cycles` is ignored. Deterministic. Throws InvalidInput at "/curves" when the
 /// curves form no closed cycle, DeadlineExceeded when `deadline` runs out.
 CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& options,

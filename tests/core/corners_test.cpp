@@ -83,6 +83,33 @@ TEST(Corners, ThinRectangleOfFourCurvesKeepsAllFourCorners) {
   EXPECT_EQ(c.samples, (std::vector<int>{0, 50, 100, 150}));
 }
 
+TEST(Corners, CoarselySampledLoopGetsOneCornerPerCorner) {
+  // A unit square with 4 samples per side (16 samples; the size of a small face of a
+  // densely sketched network), the sample after each corner kinked outward by 0.1 so it
+  // also turns by > 35 deg (as sketched strokes do next to a junction). 2% of the loop
+  // (0.08) is below one sample spacing (0.25): without the spacing floor the kinks escape
+  // the suppression and become corners too (segments one sample long).
+  const std::vector<Vec3> sq{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  Polyline3 loop;
+  for (size_t c = 0; c < 4; ++c) {
+    const Vec3 a = sq[c], b = sq[(c + 1) % 4];
+    const Vec3 out = (a + b - sq[(c + 2) % 4] - sq[(c + 3) % 4]).normalized();
+    for (int k = 0; k < 4; ++k) loop.push_back(a + (b - a) * (0.25 * k) + Vec3((k == 1 ? 0.1 : 0.0) * out));
+  }
+  const Corners c = find_corners(loop, {}, CornerOptions{});
+  EXPECT_EQ(c.samples, (std::vector<int>{0, 4, 8, 12}));
+  CornerOptions no_floor;
+  no_floor.min_window_spacings = 0;
+  EXPECT_GT(find_corners(loop, {}, no_floor).samples.size(), 4u);
+}
+
+TEST(Corners, FourPointSquareKeepsItsFourCorners) {
+  // The spacing floor is capped at a tenth of the loop: a bare square polygon's corners are
+  // its vertices.
+  const Polyline3 square{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  EXPECT_EQ(find_corners(square, {}, CornerOptions{}).samples, (std::vector<int>{0, 1, 2, 3}));
+}
+
 TEST(Corners, TurningAngleOfASquareCornerIsNinety) {
   const Polyline3 loop = polygon({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, 10, 0);
   const std::vector<double> t = turning_angles(loop, 0.05);

@@ -130,6 +130,27 @@ TEST(FindCycles, SquareWithDanglingTailDropsTheTail) {
   EXPECT_NEAR(area_vector(result.network, cycle).z(), 1.0, 1e-9);
 }
 
+TEST(FindCycles, OverTracedEdgeGivesNoSliverFaces) {
+  // A unit square whose bottom edge was sketched twice: a second stroke runs 0.004 above
+  // it (below the 0.028 snap tolerance) from x = 0.1 to 0.9. The two strokes meet at
+  // contacts every few tolerances and bound thin slivers between them (the car, boat and
+  // spaceship networks have such over-traced edges).
+  CurveNetwork net;
+  net.curves = {line("a", {0, 0, 0}, {1, 0, 0}, 50), line("b", {1, 0, 0}, {1, 1, 0}, 50),
+                line("c", {1, 1, 0}, {0, 1, 0}, 50), line("d", {0, 1, 0}, {0, 0, 0}, 50),
+                line("again", {0.1, 0.004, 0}, {0.9, 0.004, 0}, 40)};
+  const auto kept = find_cycles(net, {}, Deadline::never());
+  EXPECT_GT(kept.dropped_thin, 0);
+  ASSERT_EQ(kept.network.cycles.size(), 1u);  // the square
+  expect_valid_cycles(kept.network);
+  EXPECT_NEAR(std::abs(area_vector(kept.network, kept.network.cycles[0]).z()), 1.0, 0.01);
+  FindCyclesOptions all;
+  all.min_width = 0;
+  const auto slivers = find_cycles(net, all, Deadline::never());
+  EXPECT_EQ(slivers.dropped_thin, 0);
+  EXPECT_GT(slivers.network.cycles.size(), 1u);
+}
+
 TEST(FindCycles, TwoSquaresSharingAnEdgeGiveTwoCyclesNotThree) {
   CurveNetwork net;
   net.curves = {line("a", {0, 0, 0}, {1, 0, 0}), line("b", {1, 0, 0}, {2, 0, 0}),
