@@ -134,9 +134,7 @@ FairHoleFilling fair_hole_filling(const Polyline3& boundary, const FairHoleFilli
   if (!(out.excursion <= options.max_excursion))
     throw Unsolvable("/boundary", "CGAL fairing diverged (a vertex lies " +
                                       std::to_string(out.excursion) +
-                                      " boundary diagonals outside the boundary's box): with "
-                                      "only the boundary fixed, fairing_continuity >= 1 is "
-                                      "ill-posed; fairing_continuity 0 is not");
+                                      " boundary diagonals outside the boundary's box)");
   for (Mesh::Face_index f : m.faces()) {
     Eigen::Vector3i t;
     int k = 0;

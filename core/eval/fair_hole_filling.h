@@ -36,14 +36,17 @@ struct FairHoleFillingOptions {
   /// square of this distance. CGAL's own default (a quarter of the box's z extent) depends on
   /// the axes, so it is not used.
   double planar_tolerance = 0.01;
-  /// Use the 3D Delaunay search space (`use_delaunay_triangulation`, CGAL default true);
-  /// false goes straight to the cubic search.
-  bool use_delaunay_3d = true;
+  /// Use the 3D Delaunay search space first (`use_delaunay_triangulation`; CGAL's default is
+  /// true). Off here: with it, CGAL 5.5's result depends on heap addresses (the same boundary
+  /// gave 1500 or 1501 vertices depending on earlier calls in the process), and on finely
+  /// sampled boundaries its triangulation made the bi-Laplace fairing diverge (the unit
+  /// saddle square with 50 samples a side ended 16 units away). The cubic search it falls
+  /// back to is Liepa's exact optimum, deterministic, and fast enough for a baseline
+  /// (measured 0.2 s for 145 points, 0.35 s for 200).
+  bool use_delaunay_3d = false;
   /// Divergence guard: the fill is refused (Unsolvable) when a vertex lies farther than this
-  /// many boundary bounding-box diagonals outside the boundary's box. Not a CGAL option: with
-  /// only the boundary fixed, the bi-Laplace system of fairing_continuity 1 has no tangent
-  /// condition and is near-singular on finely sampled boundaries; CGAL still reports success
-  /// (measured: the unit saddle square with 50 samples a side ends 16 units away).
+  /// many boundary bounding-box diagonals outside the boundary's box; CGAL reports success
+  /// in that case (see use_delaunay_3d). Not a CGAL option.
   double max_excursion = 0.5;
 };
 
@@ -61,7 +64,8 @@ struct FairHoleFilling {
 /// Fills the closed polyline `boundary` (closed implicitly; a repeated first point at the end
 /// is dropped) as a hole: builds a CGAL Surface_mesh made only of the boundary edges and calls
 /// CGAL::Polygon_mesh_processing::triangulate_refine_and_fair_hole on it. Boundary edges are
-/// never split. Throws InvalidInput (pointer "/boundary[/i]") for fewer than 3 points,
+/// never split. Fairing fixes the boundary positions only (no surrounding mesh, no normals).
+/// Throws InvalidInput (pointer "/boundary[/i]") for fewer than 3 points,
 /// non-finite or repeated consecutive points, or a bad option; Unsolvable when CGAL finds no
 /// triangulation (e.g. all points collinear) or the fairing diverged (max_excursion).
 /// Deterministic.

@@ -130,7 +130,7 @@ TEST(FairHoleFilling, SaddleBoundaryIsFilledCloseToTheSaddle) {
     const FairHoleFilling fill = fair_hole_filling(loop, o);
     EXPECT_TRUE(fill.faired);
     EXPECT_LT(fill.excursion, 1e-9);  // the saddle lies inside its boundary's box
-    EXPECT_NE(fill.triangulation, HoleTriangulation::planar_cdt);  // not planar (z range 0.5)
+    EXPECT_EQ(fill.triangulation, HoleTriangulation::cubic);  // not planar (z range 0.5)
     expect_interpolating_disc(fill, loop);
     double worst = 0;
     for (const Vec3& v : fill.mesh.vertices) {
@@ -146,22 +146,20 @@ TEST(FairHoleFilling, SaddleBoundaryIsFilledCloseToTheSaddle) {
   }
 }
 
-TEST(FairHoleFilling, BiLaplaceOnAFinelySampledBareBoundaryDivergesAndIsRefused) {
-  // The same saddle with 50 samples a side: CGAL's order-1 solve "succeeds" with vertices
-  // ~16 units away (only positions are fixed, no tangents), so it is reported as Unsolvable;
-  // the Laplace fill (order 0) of the same boundary is fine.
+TEST(FairHoleFilling, BiLaplaceStaysOnTheSaddleAtEverySampling) {
+  // With the 3D Delaunay search space, CGAL's order-1 fill of this boundary at 50 samples a
+  // side ended 16 units away; with the cubic search (our default) it is stable.
   const auto f = [](double u, double v) { return Vec3(u, v, (u - 0.5) * (v - 0.5)); };
-  const Polyline3 loop = test::mapped_square(f, 50);
-  EXPECT_THROW(fair_hole_filling(loop), Unsolvable);
-  FairHoleFillingOptions o;
-  o.max_excursion = 1e9;
-  EXPECT_GT(fair_hole_filling(loop, o).excursion, 1.0);
-  o = {};
-  o.fairing_continuity = 0;
-  const FairHoleFilling lap = fair_hole_filling(loop, o);
-  EXPECT_LT(lap.excursion, 1e-9);
-  for (const Vec3& v : lap.mesh.vertices)
-    EXPECT_LT(std::abs(v.z() - (v.x() - 0.5) * (v.y() - 0.5)), 0.005);
+  for (int per_side : {25, 50, 80}) {
+    const Polyline3 loop = test::mapped_square(f, per_side);
+    const FairHoleFilling fill = fair_hole_filling(loop);
+    EXPECT_EQ(fill.triangulation, HoleTriangulation::cubic);
+    EXPECT_LT(fill.excursion, 1e-9) << per_side;
+    double worst = 0;
+    for (const Vec3& v : fill.mesh.vertices)
+      worst = std::max(worst, std::abs(v.z() - (v.x() - 0.5) * (v.y() - 0.5)));
+    EXPECT_LT(worst, 0.025) << per_side;  // measured 0.0176..0.0181 for 20..100 a side
+  }
 }
 
 TEST(FairHoleFilling, RepeatedClosingPointIsDropped) {
@@ -208,7 +206,11 @@ TEST(FairHoleFilling, CollinearBoundaryIsUnsolvable) {
 TEST(FairHoleFilling, SameInputSameMesh) {
   const auto f = [](double u, double v) { return Vec3(u, v, 0.3 * u * u - 0.2 * v); };
   const Polyline3 loop = test::mapped_square(f, 12);
-  const FairHoleFilling a = fair_hole_filling(loop), b = fair_hole_filling(loop);
+  const FairHoleFilling a = fair_hole_filling(loop);
+  // An unrelated fill in between changes the heap layout (which CGAL's 3D Delaunay search
+  // space is sensitive to; it is off by default).
+  fair_hole_filling(test::mapped_square([](double u, double v) { return Vec3(u, v, u * v); }, 30));
+  const FairHoleFilling b = fair_hole_filling(loop);
   EXPECT_EQ(a.mesh.vertices, b.mesh.vertices);
   ASSERT_EQ(a.mesh.triangles.size(), b.mesh.triangles.size());
   for (size_t t = 0; t < a.mesh.triangles.size(); ++t)
