@@ -41,16 +41,36 @@ std::vector<Case> suite() {
   return c;
 }
 
-void BM_CycleLayout(benchmark::State& state) {
+/// One suite cycle with `options`; counters: the layout's patches, segments, irregular
+/// vertices, smooth chord merges and flow-dislocation swaps.
+void run_case(benchmark::State& state, const CycleLayoutOptions& options) {
   static const std::vector<Case> cases = suite();
   const Case& c = cases[static_cast<size_t>(state.range(0))];
   state.SetLabel(c.name);
+  CycleLayout l;
   for (auto _ : state) {
-    CycleLayout l = cycle_layout(c.loop, {}, {}, Deadline::never());
+    l = cycle_layout(c.loop, {}, options, Deadline::never());
     benchmark::DoNotOptimize(l.patches.size());
   }
+  state.counters["patches"] = static_cast<double>(l.patches.size());
+  state.counters["segments"] = l.segments();
+  state.counters["irregular"] = l.irregular_vertices;
+  state.counters["merges"] = l.merged_polychords;
+  state.counters["swaps"] = l.dislocation_swaps;
 }
+
+void BM_CycleLayout(benchmark::State& state) { run_case(state, {}); }
 BENCHMARK(BM_CycleLayout)->DenseRange(0, 10)->Unit(benchmark::kMillisecond);
+
+/// The same without the two quad-layout steps of thesis 3.2.2 (smooth poly-chord merging,
+/// flow-dislocation swaps), for comparison.
+void BM_CycleLayoutWithoutMergeAndSwaps(benchmark::State& state) {
+  CycleLayoutOptions o;
+  o.merge.enabled = false;
+  o.dislocation.enabled = false;
+  run_case(state, o);
+}
+BENCHMARK(BM_CycleLayoutWithoutMergeAndSwaps)->DenseRange(0, 10)->Unit(benchmark::kMillisecond);
 
 /// Pentagon with `range` samples per unit length of boundary.
 void BM_CycleLayoutScaling(benchmark::State& state) {

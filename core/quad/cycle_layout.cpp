@@ -1,136 +1,83 @@
 // core/quad/cycle_layout.cpp — thesis 3.2 end to end for one cycle.
 #include "core/quad/cycle_layout.h"
 
-#include <Eigen/Geometry>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <numbers>
-#include <numeric>
 #include <optional>
 
 #include "core/errors.h"
 #include "core/mesh/mesh_checks.h"
-#include "core/mesh/quad_quality.h"
 #include "core/quad/coons_patch.h"
+#include "core/quad/corners.h"
 
 namespace sketchlift::quad {
 namespace {
 
-constexpr double kTwoPi = 2 * std::numbers::pi;
-
-/// Candidate circle placements of the chord end points (one per segment): by arc length of
-/// the segment midpoints, and by their polar angle about the centroid in the loop's plane
-/// when that runs monotonically round. Each with two tiny deterministic perturbations so
-/// that three chords never meet in a point; the perturbation sign picks which way such a
-/// triple resolves (thesis Fig. 3.9).
-std::vector<std::vector<double>> placements(const ClosedCurve& c, const Segmentation& s) {
-  const int n = s.size();
-  const double len = c.length();
-  std::vector<double> mids(n);
-  for (int k = 0; k < n; ++k) mids[k] = 0.5 * (s.start(k) + s.end(k, len));
-  std::vector<std::vector<double>> bases;
-  {
-    std::vector<double> a(n);
-    for (int k = 0; k < n; ++k) a[k] = kTwoPi * mids[k] / len;
-    bases.push_back(a);
+/// `seg` matched by `partner` (a perfect matching fixed by the caller), with the costs the
+/// refinement would give it: initial bridge directions, then the dominant-pair updates
+/// through `partner` (thesis 3.2.1), each adjusted by `options.adjust_costs` when set.
+MatchedSegmentation with_partner(const ClosedCurve& curve, const Segmentation& seg,
+                                 const std::vector<int>& partner, const RefinementOptions& options) {
+  MatchedSegmentation m;
+  const double diameter = curve.diameter();
+  m.segmentation = seg;
+  m.shapes = segment_shapes(curve, seg, options.cost);
+  m.directions = initial_bridge_directions(m.shapes, options.cost);
+  m.cost = matching_costs(m.shapes, m.directions, diameter, options.cost);
+  if (options.adjust_costs) options.adjust_costs(m.shapes, m.cost);
+  for (int round = 0; round < options.direction_updates; ++round) {
+    m.directions = update_bridge_directions(m.shapes, m.directions, partner, m.cost, options.cost);
+    m.cost = matching_costs(m.shapes, m.directions, diameter, options.cost);
+    if (options.adjust_costs) options.adjust_costs(m.shapes, m.cost);
   }
-  {
-    const Vec3 normal = c.area_normal();
-    const Vec3 ex = normal.unitOrthogonal(), ey = normal.cross(ex);
-    Vec3 centre = Vec3::Zero();
-    for (int k = 0; k < n; ++k) centre += c.at(mids[k]);
-    centre /= n;
-    std::vector<double> a(n);
-    bool monotone = true;
-    for (int k = 0; k < n; ++k) {
-      const Vec3 d = c.at(mids[k]) - centre;
-      a[k] = std::atan2(d.dot(ey), d.dot(ex));
-      if (k > 0) {
-        while (a[k] <= a[k - 1]) a[k] += kTwoPi;
-        if (a[k] - a[0] >= kTwoPi) monotone = false;
-      }
-    }
-    if (monotone) {
-      const double a0 = a[0];
-      for (double& x : a) x -= a0;
-      bases.push_back(a);
-    }
-  }
-  std::vector<std::vector<double>> out;
-  for (const auto& b : bases)
-    for (double sign : {1.0, -1.0}) {
-      std::vector<double> a = b;
-      for (int k = 0; k < n; ++k) {
-        const double next = k + 1 < n ? b[k + 1] : b[0] + kTwoPi;
-        const double prev = k > 0 ? b[k - 1] : b[n - 1] - kTwoPi;
-        const double room = std::min(next - b[k], b[k] - prev);
-        a[k] = b[k] + sign * 0.05 * room * std::sin(2.4 * k + 0.7);
-      }
-      out.push_back(a);
-    }
-  return out;
+  m.partner = partner;
+  m.average = matching_cost_squared_mean(m.cost, partner);
+  m.worst = matching_cost_worst(m.cost, partner);
+  return m;
 }
 
-double min_jacobian(const PolychordLayout& l, const std::vector<Vec3>& x, double* mean) {
-  double lo = 1, sum = 0;
-  for (const auto& q : l.quads) {
-    const auto j = scaled_jacobians(x[q.corners[0]], x[q.corners[1]], x[q.corners[2]], x[q.corners[3]]);
-    const double m = *std::min_element(j.begin(), j.end());
-    lo = std::min(lo, m);
-    sum += m;
-  }
-  if (mean) *mean = l.quads.empty() ? 0 : sum / l.quads.size();
-  return lo;
-}
-
-/// Layout of a connected matching.
-std::optional<CycleLayout> connected_layout(const ClosedCurve& curve, const MatchedSegmentation& m,
+/// Layout of a connected matching: smooth adjacent chords merged, embedded, then the
+/// flow-dislocation swaps (thesis 3.2.2). `corners`: points whose breaks are never merged.
+std::optional<CycleLayout> connected_layout(const ClosedCurve& curve, MatchedSegmentation m,
                                             const CycleLayoutOptions& options,
+                                            const std::vector<Vec3>& corners,
                                             const Deadline& deadline) {
+  int merges = 0;
+  if (options.merge.enabled) {
+    const PolychordMerge pm = merge_smooth_polychords(curve, m.segmentation, m.partner, corners, options.merge);
+    if (pm.merges > 0) {
+      m = with_partner(curve, pm.segmentation, pm.partner, options.refinement);
+      merges = pm.merges;
+    }
+  }
+  std::optional<EmbeddedLayout> first = embed_polychords(curve, m.segmentation, m.partner, options.interior, deadline);
+  if (!first) return std::nullopt;
+  const FlowDislocation fd = remove_flow_dislocations(curve, m.segmentation, m.cost, m.partner, *first,
+                                                      options.interior, options.dislocation, deadline);
+  m.partner = fd.partner;
+  const EmbeddedLayout& best = fd.layout;
   const Segmentation& seg = m.segmentation;
   const int n = seg.size();
   const double len = curve.length();
-  std::vector<Vec3> corners(n);
-  std::vector<Polyline3> segment_curves(n);
-  for (int k = 0; k < n; ++k) {
-    corners[k] = curve.at(seg.start(k));
-    segment_curves[k] = curve.piece(seg.start(k), seg.end(k, len));
-  }
-  std::optional<PolychordLayout> best;
-  std::vector<Vec3> best_x;
-  double best_min = -2, best_mean = -2;
-  for (const auto& angles : placements(curve, seg)) {
-    deadline.check("layout");
-    PolychordLayout l = polychord_layout(m.partner, angles);
-    if (l.quads.empty()) continue;
-    std::vector<Vec3> x = interior_vertex_positions(l, corners, options.interior, deadline);
-    double mean = 0;
-    const double lo = min_jacobian(l, x, &mean);
-    if (!best || lo > best_min + 1e-9 || (lo > best_min - 1e-9 && mean > best_mean + 1e-9)) {
-      best = std::move(l);
-      best_x = std::move(x);
-      best_min = lo;
-      best_mean = mean;
-    }
-  }
-  if (!best) return std::nullopt;
+  std::vector<Polyline3> segment_curves(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) segment_curves[static_cast<size_t>(k)] = curve.piece(seg.start(k), seg.end(k, len));
   CycleLayout out;
   out.boundary = curve;
   out.segmentation = seg;
   for (int i = 0; i < n; ++i)
     if (m.partner[i] > i) out.pairs.push_back({i, m.partner[i]});
   out.matching_cost = matching_cost_mean(m.cost, m.partner);
-  out.matching_cost_squared = m.average;
-  out.vertices = best_x;
-  out.curves = interior_edge_curves(*best, best_x, segment_curves, options.curve_samples);
-  for (const auto& e : best->edges) {
+  out.matching_cost_squared = matching_cost_squared_mean(m.cost, m.partner);
+  out.vertices = best.vertices;
+  out.curves = interior_edge_curves(best.layout, best.vertices, segment_curves, options.curve_samples);
+  for (const auto& e : best.layout.edges) {
     out.curve_ends.push_back({e.from, e.to});
     out.curve_segment.push_back(e.segment);
     out.curve_chord.push_back(e.chord);
   }
-  out.chords = static_cast<int>(best->chords.size());
-  for (const auto& q : best->quads) {
+  out.chords = static_cast<int>(best.layout.chords.size());
+  for (const auto& q : best.layout.quads) {
     LayoutPatch p;
     p.corners = q.corners;
     p.sides = q.sides;
@@ -138,8 +85,10 @@ std::optional<CycleLayout> connected_layout(const ClosedCurve& curve, const Matc
     p.chords = q.chords;
     out.patches.push_back(p);
   }
-  for (int v : best->interior_valence) out.irregular_vertices += v != 4;
-  out.min_scaled_jacobian = best_min;
+  for (int v : best.layout.interior_valence) out.irregular_vertices += v != 4;
+  out.min_scaled_jacobian = best.quality.min;
+  out.merged_polychords = merges;
+  out.dislocation_swaps = fd.swaps;
   return out;
 }
 
@@ -285,11 +234,14 @@ CycleLayout merge_layouts(const CycleLayout& a, const CycleLayout& b, double tol
   out.chords = count;
   out.irregular_vertices = a.irregular_vertices + b.irregular_vertices;
   out.min_scaled_jacobian = std::min(a.min_scaled_jacobian, b.min_scaled_jacobian);
+  out.merged_polychords = a.merged_polychords + b.merged_polychords;
+  out.dislocation_swaps = a.dislocation_swaps + b.dislocation_swaps;
   return out;
 }
 
-/// `seg` with every break moved to the nearest input sample of `c`. Throws Unsolvable when
-/// two breaks would land on one sample (the loop is sampled too coarsely for its layout).
+/// `seg` with every break moved to the nearest input sample of `c`, breaks that would share
+/// a sample moved onto the next free one. Throws Unsolvable when the loop has fewer samples
+/// than breaks (it is sampled too coarsely for its layout).
 struct Snapped {
   Segmentation seg;
   bool rotated = false;  ///< the last break moved onto sample 0: indices shifted by one
@@ -298,13 +250,28 @@ struct Snapped {
 Snapped snapped(const ClosedCurve& c, const Segmentation& seg, const std::string& where) {
   Segmentation out = seg;
   const int n = c.size();
-  for (double& b : out.breaks) {
+  // Nearest sample of each break (n: sample 0 one lap on). Breaks that share a sample are
+  // pushed onto the next free ones (back from the end if they run out of room), so a
+  // segment shorter than the sample spacing still keeps one sample step.
+  const size_t m = out.breaks.size();
+  std::vector<int> idx(m);
+  for (size_t i = 0; i < m; ++i) {
+    const double b = out.breaks[i];
     int k = static_cast<int>(std::upper_bound(c.arc.begin(), c.arc.end(), b) - c.arc.begin()) - 1;
     k = std::clamp(k, 0, n - 1);
     const double next = c.arc[static_cast<size_t>(k) + 1];
-    b = (b - c.arc[static_cast<size_t>(k)] <= next - b) ? c.arc[static_cast<size_t>(k)] : (k + 1 == n ? 0.0 : next);
+    idx[i] = (b - c.arc[static_cast<size_t>(k)] <= next - b) ? k : k + 1;
   }
-  const size_t m = out.breaks.size();
+  if (m > 1) {
+    for (size_t i = 1; i < m; ++i) idx[i] = std::max(idx[i], idx[i - 1] + 1);
+    const int upper = std::min(n, idx[0] + n - 1);
+    if (idx[m - 1] > upper) {
+      idx[m - 1] = upper;
+      for (size_t i = m - 1; i-- > 0;) idx[i] = std::min(idx[i], idx[i + 1] - 1);
+    }
+  }
+  for (size_t i = 0; i < m; ++i)
+    out.breaks[i] = idx[i] >= n ? 0.0 : c.arc[static_cast<size_t>(std::max(idx[i], 0))];
   const bool rotated = m > 1 && out.breaks.back() == 0.0;
   std::vector<size_t> order;
   if (rotated) order.push_back(m - 1);
@@ -321,7 +288,8 @@ Snapped snapped(const ClosedCurve& c, const Segmentation& seg, const std::string
 }
 
 CycleLayout layout_loop(const ClosedCurve& curve, const Segmentation& initial,
-                        const CycleLayoutOptions& options, const Deadline& deadline, int depth) {
+                        const CycleLayoutOptions& options, const std::vector<Vec3>& corners,
+                        const Deadline& deadline, int depth) {
   const Refinement r = refine_segmentation(curve, initial, options.refinement, deadline);
   MatchedSegmentation m = r.result;
   if (m.size() == 4 && !polychord_graph_connected(m.partner)) {
@@ -350,7 +318,7 @@ CycleLayout layout_loop(const ClosedCurve& curve, const Segmentation& initial,
     m.segmentation = snap.seg;
   }
   if (polychord_graph_connected(m.partner)) {
-    std::optional<CycleLayout> out = connected_layout(curve, m, options, deadline);
+    std::optional<CycleLayout> out = connected_layout(curve, m, options, corners, deadline);
     if (!out) throw Unsolvable(options.error_pointer, "no valid quad layout for the cycle's segment pairs");
     return std::move(*out);
   }
@@ -378,8 +346,8 @@ CycleLayout layout_loop(const ClosedCurve& curve, const Segmentation& initial,
   }
   if (first < 0) throw Unsolvable(options.error_pointer, "could not split the cycle's disconnected poly-chord graph");
   const std::array<SubLoop, 2> parts = split_loop(curve, m.segmentation, first, last);
-  const CycleLayout la = layout_loop(parts[0].curve, parts[0].initial, options, deadline, depth + 1);
-  const CycleLayout lb = layout_loop(parts[1].curve, parts[1].initial, options, deadline, depth + 1);
+  const CycleLayout la = layout_loop(parts[0].curve, parts[0].initial, options, corners, deadline, depth + 1);
+  const CycleLayout lb = layout_loop(parts[1].curve, parts[1].initial, options, corners, deadline, depth + 1);
   CycleLayout out = merge_layouts(la, lb, 1e-9 * std::max(curve.diameter(), 1e-300));
   out.boundary = curve;
   out.segmentation = m.segmentation;
@@ -440,7 +408,11 @@ CycleLayout cycle_layout(const Polyline3& loop, const std::vector<int>& joins,
   const std::vector<int> j = curve.size() == static_cast<int>(loop.size()) ? joins : std::vector<int>{};
   Segmentation initial = initial_segmentation(curve, j, options.segmentation);
   if (!options.locked_segments.empty()) initial = with_locked_segments(curve, initial, options.locked_segments);
-  return layout_loop(curve, initial, options, deadline, 0);
+  // The real corners: breaks there are never merged (sub-loops share these points).
+  std::vector<Vec3> corners;
+  for (int k : find_corners(curve.points, j, options.segmentation.corners).samples)
+    corners.push_back(curve.points[static_cast<size_t>(k)]);
+  return layout_loop(curve, initial, options, corners, deadline, 0);
 }
 
 std::vector<int> chord_intervals(const CycleLayout& layout, double edge_length) {

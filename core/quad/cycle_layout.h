@@ -6,7 +6,9 @@
 
 #include "core/deadline.h"
 #include "core/mesh/poly_mesh.h"
+#include "core/quad/flow_dislocation.h"
 #include "core/quad/interior_vertices.h"
+#include "core/quad/polychord_merge.h"
 #include "core/quad/segmentation.h"
 #include "core/quad/segmentation_refinement.h"
 
@@ -16,6 +18,10 @@ struct CycleLayoutOptions {
   SegmentationOptions segmentation;
   RefinementOptions refinement;
   InteriorVertexOptions interior;
+  /// Merging of smooth adjacent poly-chords before the layout (core/quad/polychord_merge.h).
+  PolychordMergeOptions merge;
+  /// Pair swaps that remove interior vertices after it (core/quad/flow_dislocation.h).
+  FlowDislocationOptions dislocation;
   int curve_samples = 17;  ///< points per interior layout curve (the mesher resamples them)
   /// Move every segment break onto the nearest input sample after refinement, so that a
   /// network mesher can cut its curves at sample indices (quadrangulate() sets this).
@@ -53,6 +59,8 @@ struct CycleLayout {
   std::vector<LayoutPatch> patches;
   int irregular_vertices = 0;             ///< interior vertices of valence != 4
   double min_scaled_jacobian = 0;         ///< of the coarse patches (corner positions)
+  int merged_polychords = 0;              ///< smooth adjacent chord pairs merged (thesis 3.2.2)
+  int dislocation_swaps = 0;              ///< pair swaps that removed an interior vertex
 
   int segments() const { return segmentation.size(); }
   /// Side k of patch p walked corners[k] -> corners[k+1].
@@ -61,10 +69,11 @@ struct CycleLayout {
 
 /// Quadrangulates the interior of one closed curve (`loop`: closed implicitly, no repeated
 /// point; `joins`: indices of curve joins, corner candidates). Thesis 3.2: initial
-/// segmentation, interleaved stable matching and refinement, poly-chord layout (embedded
-/// with the fewest crossings; among the candidate embeddings the one whose coarse quads
-/// have the best minimum scaled Jacobian), interior vertices by eq. 3.1 and interior curves
-/// as Coons u-isolines. A disconnected poly-chord graph is split into sub-cycles by
+/// segmentation, interleaved stable matching and refinement, merging of smooth adjacent
+/// poly-chords, poly-chord layout (embed_polychords: fewest crossings, best scaled
+/// Jacobian), flow-dislocation swaps that remove interior vertices, interior vertices by
+/// eq. 3.1 and interior curves as Coons u-isolines. Real corners (find_corners on `loop`
+/// and `joins`) are never merged away. A disconnected poly-chord graph is split into sub-cycles by
 /// temporary straight segments that are never refined (thesis Fig. 3.8).
 /// Throws InvalidInput for a degenerate loop, Unsolvable when no valid layout is found,
 /// DeadlineExceeded when time runs out. Deterministic.

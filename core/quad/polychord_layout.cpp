@@ -1,13 +1,72 @@
 // core/quad/polychord_layout.cpp — arrangement of straight chords in a disk (thesis 3.2.2).
 #include "core/quad/polychord_layout.h"
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
+
+#include "core/mesh/quad_quality.h"
+#include "core/quad/interior_vertices.h"
 
 namespace sketchlift::quad {
 namespace {
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+/// Candidate circle placements of the chord end points (one per segment): by arc length of
+/// the segment midpoints, and by their polar angle about the centroid in the loop's plane
+/// when that runs monotonically round. Each with two tiny deterministic perturbations so
+/// that three chords never meet in a point; the perturbation sign picks which way such a
+/// triple resolves (thesis Fig. 3.9).
+std::vector<std::vector<double>> placements(const ClosedCurve& c, const Segmentation& s) {
+  const int n = s.size();
+  const double len = c.length();
+  std::vector<double> mids(n);
+  for (int k = 0; k < n; ++k) mids[k] = 0.5 * (s.start(k) + s.end(k, len));
+  std::vector<std::vector<double>> bases;
+  {
+    std::vector<double> a(n);
+    for (int k = 0; k < n; ++k) a[k] = kTwoPi * mids[k] / len;
+    bases.push_back(a);
+  }
+  {
+    const Vec3 normal = c.area_normal();
+    const Vec3 ex = normal.unitOrthogonal(), ey = normal.cross(ex);
+    Vec3 centre = Vec3::Zero();
+    for (int k = 0; k < n; ++k) centre += c.at(mids[k]);
+    centre /= n;
+    std::vector<double> a(n);
+    bool monotone = true;
+    for (int k = 0; k < n; ++k) {
+      const Vec3 d = c.at(mids[k]) - centre;
+      a[k] = std::atan2(d.dot(ey), d.dot(ex));
+      if (k > 0) {
+        while (a[k] <= a[k - 1]) a[k] += kTwoPi;
+        if (a[k] - a[0] >= kTwoPi) monotone = false;
+      }
+    }
+    if (monotone) {
+      const double a0 = a[0];
+      for (double& x : a) x -= a0;
+      bases.push_back(a);
+    }
+  }
+  std::vector<std::vector<double>> out;
+  for (const auto& b : bases)
+    for (double sign : {1.0, -1.0}) {
+      std::vector<double> a = b;
+      for (int k = 0; k < n; ++k) {
+        const double next = k + 1 < n ? b[k + 1] : b[0] + kTwoPi;
+        const double prev = k > 0 ? b[k - 1] : b[n - 1] - kTwoPi;
+        const double room = std::min(next - b[k], b[k] - prev);
+        a[k] = b[k] + sign * 0.05 * room * std::sin(2.4 * k + 0.7);
+      }
+      out.push_back(a);
+    }
+  return out;
+}
 
 bool interleaved(int a, int b, int c, int d) {
   if (a > b) std::swap(a, b);
@@ -58,10 +117,25 @@ bool polychord_graph_connected(const std::vector<int>& partner) {
   return polychord_components(partner).size() <= 1;
 }
 
+int polychord_interior_vertices(const std::vector<int>& partner) {
+  const Chords ch = chords_of(partner);
+  const int m = static_cast<int>(ch.ends.size());
+  int crossings = 0;
+  for (int a = 0; a < m; ++a)
+    for (int b = a + 1; b < m; ++b)
+      crossings += interleaved(ch.ends[a][0], ch.ends[a][1], ch.ends[b][0], ch.ends[b][1]);
+  return crossings - m + 1;
+}
+
 PolychordLayout polychord_layout(const std::vector<int>& partner, const std::vector<double>& angle) {
   PolychordLayout out;
   const int n = static_cast<int>(partner.size());
   out.segments = n;
+  const auto failed = [n] {
+    PolychordLayout empty;
+    empty.segments = n;
+    return empty;
+  };
   if (n < 4 || static_cast<int>(angle.size()) != n) return out;
   for (int p : partner)
     if (p < 0) return out;
@@ -94,7 +168,7 @@ PolychordLayout polychord_layout(const std::vector<int>& partner, const std::vec
   for (auto& l : along) {
     std::sort(l.begin(), l.end());
     for (size_t k = 1; k < l.size(); ++k)
-      if (l[k].first - l[k - 1].first < 1e-9) return PolychordLayout{n};
+      if (l[k].first - l[k - 1].first < 1e-9) return failed();
   }
 
   // Half-edges: arcs k -> k+1 (kind 0), k+1 -> k (kind 1), chord pieces (kind 2) both ways.
@@ -148,7 +222,7 @@ PolychordLayout polychord_layout(const std::vector<int>& partner, const std::vec
       faces[f].push_back(e);
       e = next(e);
     }
-    if (e != h) return PolychordLayout{n};
+    if (e != h) return failed();
   }
   // Face -> primal vertex: boundary faces own one forward arc; the outer face owns kind 1.
   std::vector<int> vertex_of(faces.size(), -2);
@@ -159,12 +233,12 @@ PolychordLayout polychord_layout(const std::vector<int>& partner, const std::vec
       if (half[h].kind == 1) ++outer;
     }
     if (outer > 0) {
-      if (outer != n || arcs > 0) return PolychordLayout{n};
+      if (outer != n || arcs > 0) return failed();
       vertex_of[f] = -1;
     } else if (arcs == 1) {
       vertex_of[f] = corner;
     } else if (arcs > 1) {
-      return PolychordLayout{n};
+      return failed();
     }
   }
   int next_vertex = n;
@@ -191,9 +265,9 @@ PolychordLayout polychord_layout(const std::vector<int>& partner, const std::vec
     if (k == 0 || k == last) {
       e.segment = k == 0 ? ch.ends[a][0] : ch.ends[a][1];
       if (e.from != e.segment) { std::swap(e.from, e.to); left_is_from = false; }
-      if (e.from != e.segment || e.to != (e.segment + 1) % n) return PolychordLayout{n};
+      if (e.from != e.segment || e.to != (e.segment + 1) % n) return failed();
     }
-    if (e.from < 0 || e.to < 0 || e.from == e.to) return PolychordLayout{n};
+    if (e.from < 0 || e.to < 0 || e.from == e.to) return failed();
     piece_edge[a][k] = static_cast<int>(out.edges.size());
     out.edges.push_back(e);
     out.chords[a].edges.resize(along[a].size() - 1);
@@ -205,7 +279,7 @@ PolychordLayout polychord_layout(const std::vector<int>& partner, const std::vec
   std::vector<int> quad_of(nn, -1);
   for (int v = n; v < nn; ++v) {
     const auto& o = outgoing[v];
-    if (o.size() != 4) return PolychordLayout{n};
+    if (o.size() != 4) return failed();
     PolychordLayout::Quad q;
     for (int k = 0; k < 4; ++k) q.corners[k] = vertex_of[face[o[(k + 3) % 4]]];
     for (int k = 0; k < 4; ++k) {
@@ -214,10 +288,10 @@ PolychordLayout polychord_layout(const std::vector<int>& partner, const std::vec
       const auto& ed = out.edges[e];
       if (ed.from == q.corners[k] && ed.to == q.corners[(k + 1) % 4]) q.reversed[k] = 0;
       else if (ed.to == q.corners[k] && ed.from == q.corners[(k + 1) % 4]) q.reversed[k] = 1;
-      else return PolychordLayout{n};
+      else return failed();
     }
     q.chords = {half[o[0]].chord, half[o[1]].chord};
-    if (q.chords[0] == q.chords[1]) return PolychordLayout{n};
+    if (q.chords[0] == q.chords[1]) return failed();
     quad_of[v] = static_cast<int>(out.quads.size());
     out.quads.push_back(q);
   }
@@ -228,6 +302,44 @@ PolychordLayout polychord_layout(const std::vector<int>& partner, const std::vec
     for (int c : q.corners)
       if (c >= n) ++out.interior_valence[c - n];
   return out;
+}
+
+LayoutQuality layout_quality(const PolychordLayout& layout, const std::vector<Vec3>& x) {
+  LayoutQuality q{1, 0};
+  for (const auto& quad : layout.quads) {
+    const auto& c = quad.corners;
+    const auto j = scaled_jacobians(x[c[0]], x[c[1]], x[c[2]], x[c[3]]);
+    const double m = *std::min_element(j.begin(), j.end());
+    q.min = std::min(q.min, m);
+    q.mean += m;
+  }
+  if (!layout.quads.empty()) q.mean /= static_cast<double>(layout.quads.size());
+  return q;
+}
+
+bool better_quality(const LayoutQuality& a, const LayoutQuality& b, double tolerance) {
+  if (a.min > b.min + tolerance) return true;
+  return a.min > b.min - tolerance && a.mean > b.mean + tolerance;
+}
+
+std::optional<EmbeddedLayout> embed_polychords(const ClosedCurve& curve, const Segmentation& seg,
+                                               const std::vector<int>& partner,
+                                               const InteriorVertexOptions& interior,
+                                               const Deadline& deadline) {
+  const int n = seg.size();
+  if (static_cast<int>(partner.size()) != n || !polychord_graph_connected(partner)) return std::nullopt;
+  std::vector<Vec3> corners(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) corners[static_cast<size_t>(k)] = curve.at(seg.start(k));
+  std::optional<EmbeddedLayout> best;
+  for (const auto& angles : placements(curve, seg)) {
+    deadline.check("layout");
+    PolychordLayout l = polychord_layout(partner, angles);
+    if (l.quads.empty()) continue;
+    std::vector<Vec3> x = interior_vertex_positions(l, corners, interior, deadline);
+    const LayoutQuality q = layout_quality(l, x);
+    if (!best || better_quality(q, best->quality)) best = EmbeddedLayout{std::move(l), std::move(x), q};
+  }
+  return best;
 }
 
 }  // namespace sketchlift::quad

@@ -1,9 +1,17 @@
 // core/quad/polychord_layout.h — quad connectivity induced by matched segment pairs.
 #pragma once
 #include <array>
+#include <optional>
 #include <vector>
 
+#include "core/deadline.h"
+#include "core/geometry/types.h"
+#include "core/quad/closed_curve.h"
+#include "core/quad/segmentation.h"
+
 namespace sketchlift::quad {
+
+struct InteriorVertexOptions;  // core/quad/interior_vertices.h
 
 /// The quad network dual to an embedded poly-chord graph (thesis 3.2.2, "Extracting Quad
 /// Connectivity"). Boundary corner k (the start of segment k) is vertex k; interior
@@ -45,6 +53,11 @@ bool polychord_graph_connected(const std::vector<int>& partner);
 /// Connected components of the crossing graph: for each, its chords' segments, increasing.
 std::vector<std::vector<int>> polychord_components(const std::vector<int>& partner);
 
+/// Interior vertices of the layout of a connected perfect matching, from its topology
+/// alone: crossings - chords + 1 (a disk cut by m chords with X crossings has 1 + m + X
+/// faces, 2m of them on the boundary).
+int polychord_interior_vertices(const std::vector<int>& partner);
+
 /// Embeds the chords of a perfect matching `partner` (all >= 0) as straight lines between
 /// points on a circle at angles `angle[k]` (strictly increasing in [0, 2pi), one per
 /// segment), so that interleaved chords cross exactly once and others never: a minimal-
@@ -52,5 +65,41 @@ std::vector<std::vector<int>> polychord_components(const std::vector<int>& partn
 /// Faces of the arrangement become vertices, crossings become quads. Returns an empty
 /// layout (no quads) when the embedding is degenerate (three chords through one point).
 PolychordLayout polychord_layout(const std::vector<int>& partner, const std::vector<double>& angle);
+
+/// Quality of a layout's coarse quads (corners at the layout vertices): the scaled
+/// Jacobian [19] of each quad is its smallest corner value; `min` over all quads, `mean` of
+/// them. Thesis 3.2.2 ranks embeddings by it (Fig. 3.9) and the flow-dislocation swaps
+/// require it to improve.
+struct LayoutQuality {
+  double min = -2;
+  double mean = -2;
+};
+
+/// Quality of `layout` with vertex positions `x` (x.size() == layout.vertices).
+LayoutQuality layout_quality(const PolychordLayout& layout, const std::vector<Vec3>& x);
+
+/// The ranking: a is better than b when its min is larger by more than `tolerance`, or
+/// equal within it and its mean larger by more than `tolerance`.
+bool better_quality(const LayoutQuality& a, const LayoutQuality& b, double tolerance = 1e-9);
+
+/// A layout with its vertex positions (corners, then interior ones by eq. 3.1).
+struct EmbeddedLayout {
+  PolychordLayout layout;
+  std::vector<Vec3> vertices;
+  LayoutQuality quality;
+  int interior_vertices() const { return layout.vertices - layout.segments; }
+};
+
+/// The poly-chord embedding of the perfect matching `partner` of `seg`'s segments on
+/// `curve` (thesis 3.2.2, "Extracting Quad Connectivity"): candidate circle placements of
+/// the chord ends (segment midpoints by arc length, and by polar angle about their centroid
+/// when that runs monotonically round; each with two tiny deterministic perturbations whose
+/// sign picks how a chord triple resolves, Fig. 3.9), each a minimal-crossing layout; the
+/// interior vertices by eq. 3.1; the candidate with the best quality wins (first on ties).
+/// nullopt when the graph is disconnected or no candidate gives a valid layout.
+std::optional<EmbeddedLayout> embed_polychords(const ClosedCurve& curve, const Segmentation& seg,
+                                               const std::vector<int>& partner,
+                                               const InteriorVertexOptions& interior,
+                                               const Deadline& deadline);
 
 }  // namespace sketchlift::quad

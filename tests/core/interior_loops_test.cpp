@@ -255,7 +255,7 @@ TEST_P(HoledFace, MeshesWatertightUnfoldedAndWelded) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, HoledFace,
-                         ::testing::Values("centred_square", "off_centre_square", "annulus", "letter_d"),
+                         ::testing::Values("centred_square", "off_centre_square", "annulus", "letter_d", "letter_o"),
                          [](const auto& info) { return std::string(info.param); });
 
 class RefusedHoledFace : public ::testing::TestWithParam<const char*> {};
@@ -273,7 +273,7 @@ TEST_P(RefusedHoledFace, IsUnsolvableNotFolded) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, RefusedHoledFace,
-                         ::testing::Values("circle_in_square", "two_holes", "letter_o", "letter_a"),
+                         ::testing::Values("circle_in_square", "two_holes", "letter_a"),
                          [](const auto& info) { return std::string(info.param); });
 
 TEST(InteriorLoops, DegenerateHolesAreInvalidInput) {
