@@ -119,7 +119,7 @@ void run_case(benchmark::State& state, const quad::test::KnownSurface& surface, 
   row.surface = surface.name;
   row.sides = sides;
   row.boundary_points = static_cast<int>(loop.size());
-  bool ours_ok = true, fair_ok = true;
+  bool ours_ok = true, fair_ok = true, lap_ok = true;
   try {
     row.ours = distance(ours(loop), *reference, diag);
   } catch (const Error& e) {
@@ -128,10 +128,15 @@ void run_case(benchmark::State& state, const quad::test::KnownSurface& surface, 
   }
   try {
     row.fair = distance(fair(loop, 1), *reference, diag);
-    row.lap = distance(fair(loop, 0), *reference, diag);
   } catch (const Error& e) {
     fair_ok = false;
     row.note += std::string("fair: ") + e.kind() + " (" + e.what() + ") ";
+  }
+  try {
+    row.lap = distance(fair(loop, 0), *reference, diag);
+  } catch (const Error& e) {
+    lap_ok = false;
+    row.note += std::string("lap: ") + e.kind() + " (" + e.what() + ") ";
   }
   double t_ours = 0, t_fair = 0, t_lap = 0;
   for (auto _ : state) {
@@ -142,15 +147,13 @@ void run_case(benchmark::State& state, const quad::test::KnownSurface& surface, 
     if (fair_ok) benchmark::DoNotOptimize(fair(loop, 1).triangles.size());
     t_fair += ms_since(t0);
     t0 = Clock::now();
-    if (fair_ok) benchmark::DoNotOptimize(fair(loop, 0).triangles.size());
+    if (lap_ok) benchmark::DoNotOptimize(fair(loop, 0).triangles.size());
     t_lap += ms_since(t0);
   }
   const double n = static_cast<double>(state.iterations());
   if (ours_ok) row.ours_ms = t_ours / n;
-  if (fair_ok) {
-    row.fair_ms = t_fair / n;
-    row.lap_ms = t_lap / n;
-  }
+  if (fair_ok) row.fair_ms = t_fair / n;
+  if (lap_ok) row.lap_ms = t_lap / n;
   state.counters["ours_mean"] = row.ours.mean;
   state.counters["ours_max"] = row.ours.max;
   state.counters["fair_mean"] = row.fair.mean;
@@ -166,23 +169,26 @@ void run_case(benchmark::State& state, const quad::test::KnownSurface& surface, 
 
 void print_table() {
   std::printf("\n| surface | sides | boundary pts | ours mean | ours max | fair mean | fair max |"
-              " lap mean | lap max | ours ms | fair ms | lap ms | closer (mean) |\n");
+              " lap mean | lap max | ours ms | fair ms | lap ms | closest (mean) |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  int ours_closer = 0, fair_closer = 0;
+  std::map<std::string, int> wins;
   for (const Row& r : rows()) {
+    // Closest of the three by mean distance (a failed method does not compete).
     const char* closer = "-";
-    if (!std::isnan(r.ours.mean) && !std::isnan(r.fair.mean)) {
-      const bool o = r.ours.mean < r.fair.mean;
-      closer = o ? "ours" : "fair";
-      ++(o ? ours_closer : fair_closer);
-    }
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& [name, d] : {std::pair{"ours", r.ours.mean}, {"fair", r.fair.mean}, {"lap", r.lap.mean}})
+      if (!std::isnan(d) && d < best) {
+        best = d;
+        closer = name;
+      }
+    ++wins[closer];
     std::printf("| %s | %d | %d | %.2e | %.2e | %.2e | %.2e | %.2e | %.2e | %.1f | %.1f | %.1f | %s |%s%s\n",
                 r.surface.c_str(), r.sides, r.boundary_points, r.ours.mean, r.ours.max,
                 r.fair.mean, r.fair.max, r.lap.mean, r.lap.max, r.ours_ms, r.fair_ms, r.lap_ms,
                 closer, r.note.empty() ? "" : " ", r.note.c_str());
   }
-  std::printf("\nours closer (mean) on %d cases, fair (continuity 1) on %d\n", ours_closer,
-              fair_closer);
+  std::printf("\nclosest by mean distance: ours %d, fair (continuity 1) %d, lap (continuity 0) %d"
+              " of %zu cases\n", wins["ours"], wins["fair"], wins["lap"], rows().size());
 }
 
 }  // namespace
