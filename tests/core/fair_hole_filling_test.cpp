@@ -138,7 +138,7 @@ TEST(FairHoleFilling, SaddleBoundaryIsFilledCloseToTheSaddle) {
       EXPECT_LT(v.x(), 1 + 1e-9);
       worst = std::max(worst, std::abs(v.z() - (v.x() - 0.5) * (v.y() - 0.5)));
     }
-    // Measured 0.0033 (Laplace: the saddle is harmonic) and 0.0175 (bi-Laplace).
+    // Measured 0.0032 (Laplace: the saddle is harmonic) and 0.0175 (bi-Laplace).
     EXPECT_LT(worst, order == 0 ? 0.005 : 0.025) << "order " << order;
     double sharpest = 180;
     for (const auto& t : fill.mesh.triangles) sharpest = std::min(sharpest, min_angle(fill.mesh, t));
@@ -158,7 +158,7 @@ TEST(FairHoleFilling, BiLaplaceStaysOnTheSaddleAtEverySampling) {
     double worst = 0;
     for (const Vec3& v : fill.mesh.vertices)
       worst = std::max(worst, std::abs(v.z() - (v.x() - 0.5) * (v.y() - 0.5)));
-    EXPECT_LT(worst, 0.025) << per_side;  // measured 0.0176..0.0181 for 20..100 a side
+    EXPECT_LT(worst, 0.025) << per_side;  // measured 0.0176..0.0181 for 25..100 a side
   }
 }
 
