@@ -433,6 +433,12 @@ components:
               patches: { type: integer, minimum: 0 }
               irregular_vertices: { type: integer, minimum: 0 }
               matching_cost: { type: number }
+              surfaced:
+                type: boolean
+                description: >-
+                  present (false) only for a found cycle (the request named no cycles) that
+                  could not be surfaced; it has no patches and `problem` says why
+              problem: { type: string }
         stats:
           type: object
           required: [cycles, patches, quads, vertices, irregular_vertices, t_junctions, watertight, solve_ms]
@@ -444,6 +450,10 @@ components:
             irregular_vertices: { type: integer, minimum: 0 }
             t_junctions: { type: integer, minimum: 0 }
             watertight: { type: boolean }
+            unsurfaced_cycles:
+              type: integer
+              minimum: 1
+              description: present when some found cycles have `surfaced` false
             solve_ms: { type: number, minimum: 0 }
         diagnostics:
           type: object

@@ -50,6 +50,10 @@ std::string response_json(const quad::Quadrangulation& q, double solve_ms, bool 
     cycle["patches"] = c.patches;
     cycle["irregular_vertices"] = c.irregular_vertices;
     cycle["matching_cost"] = number_json(c.matching_cost);
+    if (!c.surfaced) {  // a found cycle left without patches (docs/design/networks.md)
+      cycle["surfaced"] = false;
+      cycle["problem"] = c.problem;
+    }
     cycles.push_back(std::move(cycle));
   }
   out["cycles"] = std::move(cycles);
@@ -63,6 +67,7 @@ std::string response_json(const quad::Quadrangulation& q, double solve_ms, bool 
   stats["irregular_vertices"] = q.irregular_vertices;
   stats["t_junctions"] = q.t_junctions;
   stats["watertight"] = q.watertight;
+  if (q.unsurfaced_cycles > 0) stats["unsurfaced_cycles"] = q.unsurfaced_cycles;
   stats["solve_ms"] = number_json(std::round(solve_ms * 10) / 10);
   out["stats"] = std::move(stats);
   if (diagnostics_svg) out["diagnostics"]["svg"] = quad_diagnostics_svg(q);

@@ -285,17 +285,28 @@ double polyline_length(const Polyline3& p) {
   return l;
 }
 
-/// Width of a closed loop of points: the median over its samples p of the distance to the
-/// nearest sample q "across" the loop (their separation along the loop exceeds 1.5 x their
-/// distance, so q is not p's neighbour along a smooth or cornered stretch). About the width
-/// of a strip, the side of a square; samples with nothing across (corners) are skipped.
-/// O(n^2); checks the deadline per sample.
-double loop_width(const Polyline3& loop, const Deadline& deadline) {
+/// Width of a closed loop of points: resampled at `samples` equal arc-length steps, the
+/// median over its samples p of the distance to the nearest sample q "across" the loop
+/// (their separation along the loop exceeds 1.5 x their distance, so q is not p's
+/// neighbour along a smooth or cornered stretch). About the width of a strip, the side of
+/// a square; infinite when no sample has anything across. O(samples^2).
+double loop_width(const Polyline3& input, int samples, const Deadline& deadline) {
+  const std::size_t m = input.size();
+  std::vector<double> in_arc(m + 1, 0);
+  for (std::size_t k = 0; k < m; ++k) in_arc[k + 1] = in_arc[k] + (input[(k + 1) % m] - input[k]).norm();
+  const double len = in_arc[m];
+  if (m < 2 || !(len > 0)) return 0;
+  Polyline3 loop;
+  std::size_t seg = 0;
+  for (int i = 0; i < samples; ++i) {
+    const double s = len * i / samples;
+    while (seg + 1 < m && in_arc[seg + 1] <= s) ++seg;
+    const double l = in_arc[seg + 1] - in_arc[seg];
+    const double t = l > 0 ? (s - in_arc[seg]) / l : 0;
+    loop.push_back((1 - t) * input[seg] + t * input[(seg + 1) % m]);
+  }
   const std::size_t n = loop.size();
-  if (n < 3) return 0;
-  std::vector<double> arc(n + 1, 0);
-  for (std::size_t k = 0; k < n; ++k) arc[k + 1] = arc[k] + (loop[(k + 1) % n] - loop[k]).norm();
-  const double len = arc[n];
+  const double step = len / samples;
   std::vector<double> across;
   for (std::size_t i = 0; i < n; ++i) {
     if (i % 64 == 0) deadline.check("cycles");
@@ -303,12 +314,12 @@ double loop_width(const Polyline3& loop, const Deadline& deadline) {
     for (std::size_t j = 0; j < n; ++j) {
       const double d = (loop[i] - loop[j]).norm();
       if (d >= best) continue;
-      const double a = std::abs(arc[i] - arc[j]);
+      const double a = step * static_cast<double>(i > j ? i - j : j - i);
       if (std::min(a, len - a) > 1.5 * d) best = d;
     }
     if (std::isfinite(best)) across.push_back(best);
   }
-  if (across.empty()) return 0;
+  if (across.empty()) return std::numeric_limits<double>::infinity();
   std::nth_element(across.begin(), across.begin() + static_cast<std::ptrdiff_t>(across.size() / 2), across.end());
   return across[across.size() / 2];
 }
@@ -726,7 +737,7 @@ CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& op
         const auto& p = edges[e].points;
         for (std::size_t k = 0; k + 1 < p.size(); ++k) loop.push_back(rev ? p[p.size() - 1 - k] : p[k]);
       }
-      if (loop_width(loop, deadline) < options.min_width * tol) {
+      if (loop_width(loop, 256, deadline) < options.min_width * tol) {
         ++thin;
         continue;
       }

@@ -97,6 +97,15 @@ CurveNetwork find_network_cycles(const CurveNetwork& network, const Deadline& de
 
 std::string cycle_where(int c) { return "/cycles/" + std::to_string(c); }
 
+/// Median distance between consecutive samples of a cycle's boundary.
+double median_spacing(const CycleBoundary& b) {
+  std::vector<double> d;
+  d.reserve(b.points.size());
+  for (size_t k = 0; k < b.points.size(); ++k) d.push_back((b.points[(k + 1) % b.points.size()] - b.points[k]).norm());
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  return d[d.size() / 2];
+}
+
 /// Boundary sample index of every vertex of a general layout that lies on the cycle
 /// (-1 for interior ones); the layout's breaks were snapped onto samples.
 std::vector<int> layout_vertex_samples(const CycleLayout& l, const CycleBoundary& b) {
@@ -168,6 +177,7 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
   std::vector<std::vector<int>> corner_samples(static_cast<size_t>(n_cycles));
   std::vector<std::optional<CycleLayout>> general(static_cast<size_t>(n_cycles));
   std::vector<ProblemLocation> unsupported;
+  std::vector<std::optional<std::string>> unsurfaced(static_cast<size_t>(n_cycles));
   for (int c = 0; c < n_cycles; ++c) {
     deadline.check("segmentation");
     const CycleBoundary& b = boundary[static_cast<size_t>(c)];
@@ -180,7 +190,21 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
       lo.segmentation.corners = options.corners;
       lo.snap_to_samples = true;
       lo.error_pointer = cycle_where(c);
-      general[static_cast<size_t>(c)] = cycle_layout(b.points, b.step_start, lo, deadline);
+      // No segment shorter than two sample spacings: the breaks are snapped to samples, and
+      // a small face of a dense sketch holds only 10-20 of them (docs/design/networks.md).
+      const double min_fraction = 2 * median_spacing(b) / b.length;
+      lo.refinement.min_segment_fraction = std::max(lo.refinement.min_segment_fraction, min_fraction);
+      lo.segmentation.min_segment_fraction = std::max(lo.segmentation.min_segment_fraction, min_fraction);
+      try {
+        general[static_cast<size_t>(c)] = cycle_layout(b.points, b.step_start, lo, deadline);
+      } catch (const Unsolvable& e) {
+        // A cycle the request named must be surfaced; a found one is skipped and reported
+        // (CycleReport::surfaced), so one odd face does not fail the whole network.
+        if (!input.cycles.empty()) throw;
+        unsurfaced[static_cast<size_t>(c)] = e.what();
+        corner_samples[static_cast<size_t>(c)].clear();
+        continue;
+      }
       corner_samples[static_cast<size_t>(c)] = layout_boundary_samples(*general[static_cast<size_t>(c)], b);
     }
   }
@@ -341,6 +365,7 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
     };
     std::vector<PatchLayout> patches;
     for (int c = 0; c < n_cycles; ++c) {
+      if (unsurfaced[static_cast<size_t>(c)]) continue;
       const CycleBoundary& b = boundary[static_cast<size_t>(c)];
       const auto& corners = corner_samples[static_cast<size_t>(c)];
       if (general[static_cast<size_t>(c)]) {
@@ -557,7 +582,8 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
     }
 
     // Drop vertices no face uses (span samples replaced by a resampled side), keeping order.
-    if (!counts.violated.empty()) {
+    const bool skipped_any = std::any_of(unsurfaced.begin(), unsurfaced.end(), [](const auto& u) { return u.has_value(); });
+    if (!counts.violated.empty() || skipped_any) {
       std::vector<int> remap(mesh.vertices.size(), -1);
       for (const auto& f : mesh.faces) {
         for (int v : f) remap[static_cast<size_t>(v)] = 0;
@@ -589,7 +615,11 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
     rep.boundary = boundary[static_cast<size_t>(c)].points;
     rep.segment_breaks = segment_samples[static_cast<size_t>(c)];
     rep.segment_vertices = segment_vertices[static_cast<size_t>(c)];
-    if (const auto& l = general[static_cast<size_t>(c)]) {
+    if (const auto& u = unsurfaced[static_cast<size_t>(c)]) {
+      rep.surfaced = false;
+      rep.problem = *u;
+      ++result.unsurfaced_cycles;
+    } else if (const auto& l = general[static_cast<size_t>(c)]) {
       rep.segments = l->segments();
       rep.pairs = l->pairs;
       rep.patches = static_cast<int>(l->patches.size());

@@ -1,6 +1,7 @@
 // core/quad/quadrangulation.h — the result of quadrangulating a curve network (thesis ch. 3).
 #pragma once
 #include <array>
+#include <string>
 #include <vector>
 
 #include "core/mesh/poly_mesh.h"
@@ -33,6 +34,10 @@ struct CycleReport {
   std::vector<int> segment_breaks;
   /// Per segment k: the mesh vertex at its start.
   std::vector<int> segment_vertices;
+  /// false: a found cycle (the request named none) the layouter could not surface; it has
+  /// no patches and `problem` says why (docs/design/networks.md, partial results).
+  bool surfaced = true;
+  std::string problem;
 };
 
 /// The welded quad mesh of the whole network plus its coarse layout.
@@ -43,6 +48,7 @@ struct Quadrangulation {
   int irregular_vertices = 0;
   int t_junctions = 0;
   bool watertight = false;
+  int unsurfaced_cycles = 0;  ///< cycles with surfaced == false (never for requested cycles)
   /// Smallest scaled Jacobian over all quad corners (1 = all rectangles, <= 0 = folded).
   double min_scaled_jacobian = 1;
   /// The network the cycles refer to: the input, or the one find_cycles() built (snapped,
