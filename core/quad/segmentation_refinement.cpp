@@ -1,9 +1,11 @@
 // core/quad/segmentation_refinement.cpp — thesis 3.2.1 pseudo-code.
 #include "core/quad/segmentation_refinement.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 
 #include "core/quad/polychord_layout.h"
@@ -64,6 +66,63 @@ MatchedSegmentation evaluate(const ClosedCurve& curve, const Segmentation& seg, 
 
 bool unlocked(const Segmentation& s, int k) {
   return s.locked.empty() || !s.locked[static_cast<size_t>(k)];
+}
+
+/// Where the flow lines that continue the sides of a concave corner meet the boundary
+/// (arc-length positions, unwrapped into no particular range). At every reflex corner
+/// (interior angle above pi + `reflex_margin`) between segments a and b, two rays leave the
+/// corner into the region: a's end tangent carried on, and b's start tangent carried back.
+/// Each ray's first crossing with the loop (in the loop's vector-area plane) is a cut
+/// candidate. Thesis 3.2.1: internal flow lines should follow the input curve geometry, and
+/// a concave region's pairing "is found through refinement of initial segments" (Fig. 3.14
+/// g/h); a cut here lets a straight bridge continue the side. O(corners * n).
+std::vector<double> reflex_projection_cuts(const ClosedCurve& curve, const MatchedSegmentation& m,
+                                           double reflex_margin) {
+  const int n = m.size();
+  const int np = curve.size();
+  const double len = curve.length();
+  const Vec3 normal = curve.area_normal();
+  const Vec3 ex = normal.unitOrthogonal(), ey = normal.cross(ex);
+  std::vector<Eigen::Vector2d> flat(static_cast<size_t>(np));
+  for (int k = 0; k < np; ++k) flat[k] = {curve.points[k].dot(ex), curve.points[k].dot(ey)};
+  auto at2 = [&](double s) { const Vec3 p = curve.at(s); return Eigen::Vector2d(p.dot(ex), p.dot(ey)); };
+  std::vector<double> out;
+  for (int a = 0; a < n; ++a) {
+    const int b = (a + 1) % n;
+    if (n < 3 || interior_angle(m.shapes[a], m.shapes[b]) <= std::numbers::pi + reflex_margin) continue;
+    const double corner = m.segmentation.start(b);
+    const Eigen::Vector2d c = at2(corner);
+    // Tangents over a short window next to the corner (a quarter of the shorter segment).
+    const double h = 0.25 * std::min(m.shapes[a].length, m.shapes[b].length);
+    for (const Eigen::Vector2d& d0 : {Eigen::Vector2d(c - at2(corner - h)), Eigen::Vector2d(c - at2(corner + h))}) {
+      const double dn = d0.norm();
+      if (!(dn > 0)) continue;
+      const Eigen::Vector2d d = d0 / dn;
+      double best_t = std::numeric_limits<double>::infinity(), best_s = 0;
+      for (int k = 0; k < np; ++k) {
+        const Eigen::Vector2d& p = flat[k];
+        const Eigen::Vector2d& q = flat[(k + 1) % np];
+        const Eigen::Vector2d e = q - p;
+        const double den = d.x() * e.y() - d.y() * e.x();
+        if (std::fabs(den) < 1e-14 * e.norm()) continue;
+        const Eigen::Vector2d w = p - c;
+        const double t = (w.x() * e.y() - w.y() * e.x()) / den;  // along the ray
+        const double u = (w.x() * d.y() - w.y() * d.x()) / den;  // along the edge
+        if (u < 0 || u > 1 || t <= 1e-6 * len || t >= best_t) continue;
+        const double s0 = curve.arc[static_cast<size_t>(k)];
+        const double s1 = curve.arc[static_cast<size_t>(k) + 1];
+        const double s = s0 + u * (s1 - s0);
+        // Skip the corner's own neighbourhood (the ray starts on the loop).
+        double gap = std::fabs(s - corner);
+        gap = std::min(gap, len - gap);
+        if (gap < 1e-6 * len) continue;
+        best_t = t;
+        best_s = s;
+      }
+      if (std::isfinite(best_t)) out.push_back(best_s);
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -132,9 +191,42 @@ Refinement refine_segmentation(const ClosedCurve& curve, const Segmentation& ini
         for (double r : {lj / lk, lk / lj}) add_cut(i, s0 + li * r / (1 + r));
       }
     }
+    // Continuations of concave corners' sides (ours, see reflex_projection_cuts): each one
+    // alone, and all of them at once (the counterpart of the global mid-edge split: a
+    // concave region usually needs every such cut before its chords connect).
+    // Not in cycles with locked segments (bridges to holes, temporary splitting segments):
+    // there a concave corner may be a hole's, and its ray may run across a bridge that is
+    // no boundary; the bridge's own pairing (core/quad/interior_loops.h) decides those.
+    Segmentation projected = cur.segmentation;
+    const bool any_locked = std::any_of(cur.segmentation.locked.begin(), cur.segmentation.locked.end(),
+                                        [](char l) { return l != 0; });
+    for (double at : any_locked ? std::vector<double>{}
+                                : reflex_projection_cuts(curve, cur, options.reflex_margin)) {
+      for (int k = 0; k < n; ++k) {
+        double x = at - cur.segmentation.start(k);
+        x -= len * std::floor(x / len);
+        if (x < cur.segmentation.length_of(k, len)) {
+          if (unlocked(cur.segmentation, k)) add_cut(k, cur.segmentation.start(k) + x);
+          break;
+        }
+      }
+      for (int k = 0; k < projected.size(); ++k) {
+        double x = at - projected.start(k);
+        x -= len * std::floor(x / len);
+        const double lk = projected.length_of(k, len);
+        if (x < lk) {
+          if (unlocked(projected, k) && x >= min_len && lk - x >= min_len)
+            projected = split_segment(projected, k, projected.start(k) + x, len);
+          break;
+        }
+      }
+    }
+    std::vector<Segmentation> candidates;
+    for (const auto& [k, at] : cuts) candidates.push_back(split_segment(cur.segmentation, k, at, len));
+    if (projected.size() > n + 1 && projected.size() <= options.max_segments) candidates.push_back(projected);
     std::optional<MatchedSegmentation> next;
-    for (const auto& [k, at] : cuts) {
-      MatchedSegmentation m = eval(split_segment(cur.segmentation, k, at, len));
+    for (const Segmentation& cand : candidates) {
+      MatchedSegmentation m = eval(cand);
       if (m.size() > options.max_segments) continue;
       if (!next || m.average < next->average - 1e-15) next = std::move(m);
     }

@@ -34,6 +34,10 @@ struct RefinementOptions {
   /// direction update). Faces with holes use it to pin the two sides of a bridge to each
   /// other (core/quad/interior_loops.h). Unset: costs as computed. Ours.
   std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> adjust_costs;
+  /// Refinement also tries the cuts where a concave corner's sides, carried on into the
+  /// region, meet the boundary; a corner is concave when its interior angle exceeds
+  /// pi + this (radians; 0.35 = 20 deg). Ours: docs/design/quad_matching.md.
+  double reflex_margin = 0.35;
 };
 
 /// A segmentation with its bridge directions, costs and stable matching.
@@ -64,7 +68,9 @@ struct Refinement {
 /// The loop of thesis 3.2.1: from `initial`, repeatedly pick the refinement that lowers the
 /// average matching cost most (each unlocked segment halved; then, for every matched
 /// segment i and every k that is unmatched or prefers i to its mate, i cut in the length
-/// ratios l_j/l_k and l_k/l_j; when no single cut helps, every segment halved), until an
+/// ratios l_j/l_k and l_k/l_j; the cuts continuing the sides of concave corners, each and
+/// all at once (cycles without locked segments); when no single cut helps, every segment
+/// halved), until an
 /// even segmentation no longer drops the average by `drop` or raises the worst match, and
 /// roll back to the last even one. Checks `deadline` every evaluation. Deterministic.
 Refinement refine_segmentation(const ClosedCurve& curve, const Segmentation& initial,
