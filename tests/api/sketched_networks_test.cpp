@@ -1,0 +1,96 @@
+// The shared sketched curve networks (../shared/data/networks, OBJ) through OBJ parsing,
+// cycle finding and quadrangulation: the fast ones only (< ~3 s each on the 2-core VM; the
+// full set with timings is in docs/design/networks.md).
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "api/curves_request.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/quad/find_cycles.h"
+#include "core/quad/quadrangulate.h"
+#include "tests/api/rig_files.h"
+
+namespace sketchlift::api {
+namespace {
+
+quad::CurveNetwork shared_network(const std::string& name) {
+  const std::string text =
+      testing::read_file(std::string(SKETCHLIFT_SHARED_DATA) + "/networks/" + name + ".obj");
+  return parse_curves_obj(text, Limits{}).network;
+}
+
+struct Expected {
+  const char* name;
+  int cycles;          ///< found by find_cycles
+  int unsurfaced;      ///< found cycles the layouter leaves out (reported, not silent)
+  bool watertight;
+  int max_t_junctions;
+};
+
+class SketchedNetwork : public ::testing::TestWithParam<Expected> {};
+
+TEST_P(SketchedNetwork, QuadrangulatesWithValidQuads) {
+  const Expected e = GetParam();
+  const quad::CurveNetwork input = shared_network(e.name);
+  const quad::Quadrangulation q = quad::quadrangulate(input, {}, Deadline(60));
+  EXPECT_EQ(static_cast<int>(q.cycles.size()), e.cycles);
+  EXPECT_EQ(q.unsurfaced_cycles, e.unsurfaced);
+  EXPECT_GT(q.mesh.faces.size(), 0u);
+  for (const auto& f : q.mesh.faces) ASSERT_EQ(f.size(), 4u);
+  EXPECT_GT(q.min_scaled_jacobian, 0.0);  // no folded or degenerate quad
+  EXPECT_EQ(q.watertight, e.watertight);
+  EXPECT_LE(q.t_junctions, e.max_t_junctions);
+  // Every cycle is either surfaced by patches or says why not.
+  std::set<int> with_patches;
+  for (const quad::Patch& p : q.patches) with_patches.insert(p.cycle);
+  int unsurfaced = 0;
+  for (size_t c = 0; c < q.cycles.size(); ++c) {
+    if (q.cycles[c].surfaced) {
+      EXPECT_TRUE(with_patches.count(static_cast<int>(c))) << c;
+    } else {
+      ++unsurfaced;
+      EXPECT_FALSE(with_patches.count(static_cast<int>(c))) << c;
+      EXPECT_FALSE(q.cycles[c].problem.empty()) << c;
+    }
+  }
+  EXPECT_EQ(unsurfaced, q.unsurfaced_cycles);
+  // The mesh's own check agrees with the reported numbers.
+  const MeshCheck check = check_mesh(q.mesh);
+  EXPECT_EQ(check.t_junctions, q.t_junctions);
+}
+
+// Closed networks: every curve bounds two cycles, the mesh is watertight. Open ones (dress,
+// iron) have rims; boat has 6 small faces with no stable matching (reported as unsurfaced).
+INSTANTIATE_TEST_SUITE_P(Shared, SketchedNetwork,
+                         ::testing::Values(Expected{"box", 30, 0, true, 0},
+                                           Expected{"torus", 16, 0, true, 0},
+                                           Expected{"spherecylinder", 16, 0, true, 0},
+                                           Expected{"dress", 2, 0, true, 0},
+                                           Expected{"iron", 29, 0, true, 0},
+                                           Expected{"boat", 55, 6, true, 0}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(SketchedNetworks, OverTracedStrokesLeaveNoSliverCycles) {
+  // car, boat and spaceship have strokes drawn twice along each other; their slivers are
+  // left out, the real faces stay.
+  struct Case {
+    const char* name;
+    int cycles;
+    int min_thin;
+  };
+  for (const Case& c : {Case{"car", 54, 8}, Case{"boat", 55, 20}, Case{"spaceship", 22, 10}}) {
+    const quad::CycleSearch s = quad::find_cycles(shared_network(c.name), {}, Deadline(60));
+    EXPECT_EQ(static_cast<int>(s.network.cycles.size()), c.cycles) << c.name;
+    EXPECT_GE(s.dropped_thin, c.min_thin) << c.name;
+    // Each curve bounds at most two faces.
+    std::vector<int> uses(s.network.curves.size(), 0);
+    for (const auto& cycle : s.network.cycles)
+      for (const auto& r : cycle) ++uses[static_cast<size_t>(r.curve)];
+    for (size_t k = 0; k < uses.size(); ++k) EXPECT_LE(uses[k], 2) << c.name << " " << k;
+  }
+}
+
+}  // namespace
+}  // namespace sketchlift::api
