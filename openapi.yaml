@@ -365,6 +365,25 @@ components:
             type: array
             minItems: 1
             items: { type: string }
+        holes:
+          type: array
+          description: |
+            Faces with holes (thesis 3.4): each `[outer_cycle, hole_cycle]`, indices into
+            `cycles` (so `holes` needs explicit `cycles`). The outer cycle is surfaced as one
+            face with all its holes (each bridged to the face by a straight segment and meshed
+            as one cycle, welded across the bridge); a hole cycle is a boundary only and is not
+            surfaced on its own (name its curves again as another cycle to fill it; the two
+            faces weld along them). In the response, the outer cycle's entry reports the
+            bridged face's segments, pairs and patches; a hole's entry has `segments` 0,
+            `pairs` [] and `patches` 0. 422 at `/holes/<k>/<0|1>` for an unknown cycle, a cycle
+            as its own hole, a hole listed twice, a hole that has holes, or a hole not inside
+            its outer face.
+          items:
+            type: array
+            minItems: 2
+            maxItems: 2
+            items: { type: integer, minimum: 0 }
+          example: [[0, 1]]
         options:
           type: object
           properties:

@@ -1,6 +1,7 @@
 #include "api/curves_request.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <map>
@@ -337,6 +338,63 @@ void read_cycles(const json& cycles, const Limits& limits, CurvesRequest& reques
   }
 }
 
+/// `holes`: [[outer_cycle, hole_cycle], ...], cycle indices into `cycles` (docs/design/quad_holes.md).
+/// Geometry (a hole inside its outer face) is checked by core quadrangulate().
+void read_holes(const json& holes, std::size_t n_cycles, CurvesRequest& request, Problems& problems) {
+  if (!holes.is_array()) {
+    problems.add("/holes", "holes must be an array of [outer_cycle, hole_cycle] pairs, got " + type_name(holes));
+    return;
+  }
+  std::map<long long, std::size_t> hole_at;  // hole cycle -> first entry naming it
+  for (std::size_t k = 0; k < holes.size() && !problems.full(); ++k) {
+    const std::string at = "/holes/" + std::to_string(k);
+    const json& h = holes[k];
+    if (!h.is_array() || h.size() != 2) {
+      problems.add(at, "a hole must be a pair [outer_cycle, hole_cycle] of cycle indices");
+      continue;
+    }
+    std::array<long long, 2> idx{};
+    bool ok = true;
+    for (std::size_t e = 0; e < 2; ++e) {
+      const std::string pat = at + "/" + std::to_string(e);
+      if (!h[e].is_number_integer()) {
+        problems.add(pat, "a cycle index must be an integer, got " + type_name(h[e]));
+        ok = false;
+        continue;
+      }
+      // Non-negative integers parse as unsigned (up to 2^64); negative ones as signed.
+      const bool in_range = h[e].is_number_unsigned() ? h[e].get<std::uint64_t>() < n_cycles : false;
+      idx[e] = in_range ? static_cast<long long>(h[e].get<std::uint64_t>()) : -1;
+      if (!in_range) {
+        problems.add(pat, "unknown cycle " + h[e].dump() + " (the request has " + std::to_string(n_cycles) +
+                              " cycles)");
+        ok = false;
+      }
+    }
+    if (!ok) continue;
+    if (idx[0] == idx[1]) {
+      problems.add(at + "/1", "a cycle cannot be its own hole");
+      continue;
+    }
+    if (auto [it, fresh] = hole_at.emplace(idx[1], k); !fresh) {
+      problems.add(at + "/1", "cycle " + std::to_string(idx[1]) + " is already a hole (holes/" +
+                                  std::to_string(it->second) + ")");
+      continue;
+    }
+    request.network.holes.push_back({static_cast<int>(idx[0]), static_cast<int>(idx[1])});
+  }
+  for (std::size_t k = 0; k < holes.size() && !problems.full(); ++k) {
+    const json& h = holes[k];
+    if (!h.is_array() || h.size() != 2 || !h[0].is_number_unsigned() || h[0].get<std::uint64_t>() >= n_cycles)
+      continue;
+    const auto it = hole_at.find(static_cast<long long>(h[0].get<std::uint64_t>()));
+    if (it != hole_at.end())
+      problems.add("/holes/" + std::to_string(k) + "/0",
+                   "cycle " + h[0].dump() + " is a hole (holes/" + std::to_string(it->second) +
+                       ") and cannot have holes of its own");
+  }
+}
+
 }  // namespace
 
 CurvesBodyKind curves_body_kind(std::string_view content_type) {
@@ -358,9 +416,9 @@ CurvesRequest parse_curves_request(std::string_view body, const Limits& limits) 
   CurvesRequest request;
   Problems problems;
   for (const auto& [key, value] : doc.items())
-    if (key != "curves" && key != "cycles" && key != "options")
+    if (key != "curves" && key != "cycles" && key != "holes" && key != "options")
       problems.add("/" + escape_token(key),
-                   "unknown field \"" + key + "\" (accepted: curves, cycles, options)");
+                   "unknown field \"" + key + "\" (accepted: curves, cycles, holes, options)");
   if (!doc.contains("curves"))
     problems.add("/curves", "the request needs \"curves\"");
   else
@@ -370,6 +428,12 @@ CurvesRequest parse_curves_request(std::string_view body, const Limits& limits) 
     read_cycles(doc["cycles"], limits, request, problems);
   else if (doc.contains("cycles") && !doc["cycles"].is_array())
     problems.add("/cycles", "cycles must be an array, got " + type_name(doc["cycles"]));
+  if (doc.contains("holes")) {
+    if (!doc.contains("cycles"))
+      problems.add("/holes", "holes name cycles by index: they need explicit \"cycles\"");
+    else if (problems.empty())
+      read_holes(doc["holes"], request.network.cycles.size(), request, problems);
+  }
   if (doc.contains("options")) read_options(doc["options"], request, problems);
   problems.throw_if_any();
   return request;

@@ -31,6 +31,10 @@ CurvesBodyKind curves_body_kind(std::string_view content_type);
 /// Malformed JSON -> ParseError (pointer "", message with the byte offset); wrong types,
 /// non-finite or out-of-range numbers, empty arrays, short curves, duplicate or unknown ids,
 /// unknown keys -> InvalidInput with a JSON pointer per problem (up to 20 collected);
+/// `holes` ([[outer_cycle, hole_cycle], ...], needs `cycles`): an unknown cycle index at
+/// "/holes/<k>/<0|1>", a cycle as its own hole or a hole listed twice at "/holes/<k>/1", a
+/// hole that has holes at "/holes/<k>/0" (whether a hole lies inside its outer face is
+/// checked by quad::quadrangulate, at "/holes/<k>/1");
 /// more than limits.max_points points in total, max_curves curves or max_cycles cycles ->
 /// TooLarge at the array that overflows.
 CurvesRequest parse_curves_request(std::string_view body, const Limits& limits);

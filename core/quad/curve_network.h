@@ -1,5 +1,6 @@
 // core/quad/curve_network.h — the input of quadrangulation: 3D curves and cycles over them.
 #pragma once
+#include <array>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,11 @@ using Cycle = std::vector<CurveRef>;
 struct CurveNetwork {
   std::vector<Curve> curves;
   std::vector<Cycle> cycles;
+  /// Faces with holes (thesis 3.4): {outer cycle, hole cycle} index pairs into `cycles`.
+  /// The outer cycle is surfaced with every hole listed for it (core/quad/interior_loops.h);
+  /// a hole cycle is a boundary only and is not surfaced on its own (list its curves again
+  /// as another cycle to fill it). Needs explicit `cycles`.
+  std::vector<std::array<int, 2>> holes;
 };
 
 }  // namespace sketchlift::quad

@@ -249,6 +249,7 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
   }
   BridgedLoop out;
   out.loop = outer;
+  for (size_t k = 0; k < outer.size(); ++k) out.origin.push_back({0, static_cast<int>(k)});
   std::vector<char> on_bridge(outer.size(), 0);
   for (size_t h = 0; h < holes.size(); ++h) {
     const std::string where = "/holes/" + std::to_string(h);
@@ -256,7 +257,12 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
     if (hole.size() < 3) throw InvalidInput(where, "a hole needs at least 3 points");
     const Vec3 ha = vector_area(hole);
     if (!(ha.norm() > 0)) throw InvalidInput(where, "the hole encloses no area");
-    if (ha.dot(normal) > 0) std::reverse(hole.begin(), hole.end());  // opposite orientation
+    const bool reversed = ha.dot(normal) > 0;
+    if (reversed) std::reverse(hole.begin(), hole.end());  // opposite orientation
+    auto hole_origin = [&](size_t q) {
+      const int n = static_cast<int>(hole.size());
+      return std::array<int, 2>{1 + static_cast<int>(h), reversed ? n - 1 - static_cast<int>(q) : static_cast<int>(q)};
+    };
 
     const double outer_len = loop_length(outer);
     const LoopShapes a = loop_shapes(out.loop, out.joins, false,
@@ -303,9 +309,11 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
     Polyline3 loop;
     std::vector<char> flag;
     std::vector<int> joins;
+    std::vector<std::array<int, 2>> origin;
     for (size_t k = 0; k < m; ++k) {
       loop.push_back(out.loop[(pa + k) % m]);
       flag.push_back(on_bridge[(pa + k) % m]);
+      origin.push_back(out.origin[(pa + k) % m]);
     }
     for (int j : out.joins) joins.push_back(static_cast<int>((static_cast<size_t>(j) + m - pa) % m));
     for (auto& side : out.bridge_sides)
@@ -314,13 +322,19 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
     joins.push_back(static_cast<int>(loop.size()));
     loop.push_back(A);
     flag.push_back(1);
-    for (const Vec3& x : bridge) { loop.push_back(x); flag.push_back(1); }
+    origin.push_back(out.origin[pa]);
+    for (const Vec3& x : bridge) { loop.push_back(x); flag.push_back(1); origin.push_back({-1, -1}); }
     joins.push_back(static_cast<int>(loop.size()));
-    for (size_t k = 0; k < mh; ++k) { loop.push_back(hole[(pb + k) % mh]); flag.push_back(k == 0); }
+    for (size_t k = 0; k < mh; ++k) {
+      loop.push_back(hole[(pb + k) % mh]);
+      flag.push_back(k == 0);
+      origin.push_back(hole_origin((pb + k) % mh));
+    }
     joins.push_back(static_cast<int>(loop.size()));
     loop.push_back(B);
     flag.push_back(1);
-    for (auto it = bridge.rbegin(); it != bridge.rend(); ++it) { loop.push_back(*it); flag.push_back(1); }
+    origin.push_back(hole_origin(pb));
+    for (auto it = bridge.rbegin(); it != bridge.rend(); ++it) { loop.push_back(*it); flag.push_back(1); origin.push_back({-1, -1}); }
     flag[0] = 1;
     const int hole_start = static_cast<int>(m) + n;
     const int back_start = hole_start + static_cast<int>(mh);
@@ -329,9 +343,12 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
     std::sort(joins.begin(), joins.end());
     joins.erase(std::unique(joins.begin(), joins.end()), joins.end());
     out.loop = std::move(loop);
+    out.origin = std::move(origin);
     on_bridge = std::move(flag);
     out.joins = std::move(joins);
     out.bridges.push_back({A, B});
+    out.bridge_origins.push_back({out.origin[static_cast<size_t>(out.bridge_sides[out.bridge_sides.size() - 2][0])],
+                                  hole_origin(pb)});
   }
   return out;
 }
@@ -387,6 +404,236 @@ HoledMesh quadrangulate_with_holes(const Polyline3& outer, const std::vector<Pol
     throw Unsolvable("/holes", "the layout of the face with holes folds (minimum scaled Jacobian " +
                                    std::to_string(min_jacobian) + "); not supported yet");
   return out;
+}
+
+
+namespace {
+
+/// 2D coordinates in the plane across `normal`.
+struct PlaneFrame {
+  Vec3 u, v;
+  explicit PlaneFrame(const Vec3& normal) {
+    const Vec3 n = normal.normalized();
+    u = n.unitOrthogonal();
+    v = n.cross(u);
+  }
+  Vec2 operator()(const Vec3& x) const { return {x.dot(u), x.dot(v)}; }
+};
+
+/// Even-odd point in polygon (2D).
+bool inside(const Vec2& p, const std::vector<Vec2>& poly) {
+  bool in = false;
+  for (size_t k = 0, j = poly.size() - 1; k < poly.size(); j = k++) {
+    const Vec2& a = poly[k];
+    const Vec2& b = poly[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in;
+}
+
+Vec3 ref_start(const CurveNetwork& net, const CurveRef& r) {
+  const Polyline3& p = net.curves[static_cast<size_t>(r.curve)].points;
+  return r.reversed ? p.back() : p.front();
+}
+
+/// `cycle` rotated to start with the (non-bridge) step that starts at `at`.
+Cycle rotated_to(const CurveNetwork& net, const std::vector<char>& is_bridge, const Cycle& cycle, const Vec3& at,
+                 double tol) {
+  for (size_t k = 0; k < cycle.size(); ++k) {
+    if (is_bridge[static_cast<size_t>(cycle[k].curve)] || (ref_start(net, cycle[k]) - at).norm() > tol) continue;
+    Cycle out(cycle.begin() + static_cast<long>(k), cycle.end());
+    out.insert(out.end(), cycle.begin(), cycle.begin() + static_cast<long>(k));
+    return out;
+  }
+  throw Unsolvable("/holes", "a bridge end is not a curve join of its cycle");
+}
+
+}  // namespace
+
+BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vector<CycleBoundary>& boundary,
+                                    const InteriorLoopOptions& options) {
+  const int n = static_cast<int>(network.cycles.size());
+  BridgedNetwork out;
+  out.network = network;
+  out.is_hole.assign(static_cast<size_t>(n), 0);
+  out.has_holes.assign(static_cast<size_t>(n), 0);
+  out.is_bridge.assign(network.curves.size(), 0);
+  out.bridges.resize(static_cast<size_t>(n));
+  out.hole_points.resize(static_cast<size_t>(n));
+  out.outer_length.assign(static_cast<size_t>(n), 0);
+  if (network.holes.empty()) return out;
+  std::vector<std::vector<int>> holes_of(static_cast<size_t>(n));
+  std::vector<int> listed_at(static_cast<size_t>(n), -1);
+  auto at = [](size_t k, int e) { return "/holes/" + std::to_string(k) + "/" + std::to_string(e); };
+  for (size_t k = 0; k < network.holes.size(); ++k) {
+    const auto [o, h] = network.holes[k];
+    if (o < 0 || o >= n) throw InvalidInput(at(k, 0), "unknown cycle " + std::to_string(o));
+    if (h < 0 || h >= n) throw InvalidInput(at(k, 1), "unknown cycle " + std::to_string(h));
+    if (o == h) throw InvalidInput(at(k, 1), "a cycle cannot be its own hole");
+    if (listed_at[static_cast<size_t>(h)] >= 0)
+      throw InvalidInput(at(k, 1), "cycle " + std::to_string(h) + " is already a hole (holes/" +
+                                       std::to_string(listed_at[static_cast<size_t>(h)]) + ")");
+    listed_at[static_cast<size_t>(h)] = static_cast<int>(k);
+    out.is_hole[static_cast<size_t>(h)] = 1;
+    holes_of[static_cast<size_t>(o)].push_back(h);
+  }
+  for (size_t k = 0; k < network.holes.size(); ++k) {
+    const auto [o, h] = network.holes[k];
+    if (out.is_hole[static_cast<size_t>(o)])
+      throw InvalidInput(at(k, 0), "cycle " + std::to_string(o) + " is a hole and cannot have holes of its own");
+    for (const CurveRef& a : network.cycles[static_cast<size_t>(h)])
+      for (const CurveRef& b : network.cycles[static_cast<size_t>(o)])
+        if (a.curve == b.curve)
+          throw InvalidInput(at(k, 1), "the hole shares a curve with its outer cycle (a hole must lie inside the face)");
+    // Inside the outer face, and neither inside another hole of it nor around one.
+    const PlaneFrame flat(vector_area(boundary[static_cast<size_t>(o)].points));
+    auto flat_loop = [&](int c) {
+      std::vector<Vec2> p;
+      for (const Vec3& x : boundary[static_cast<size_t>(c)].points) p.push_back(flat(x));
+      return p;
+    };
+    const std::vector<Vec2> outer = flat_loop(o), hole = flat_loop(h);
+    for (const Vec2& x : hole)
+      if (!inside(x, outer))
+        throw InvalidInput(at(k, 1), "cycle " + std::to_string(h) + " is not inside its outer cycle " + std::to_string(o));
+    for (int g : holes_of[static_cast<size_t>(o)]) {
+      if (g == h) continue;
+      const std::vector<Vec2> other = flat_loop(g);
+      if (inside(hole.front(), other) || inside(other.front(), hole))
+        throw InvalidInput(at(k, 1), "holes " + std::to_string(h) + " and " + std::to_string(g) + " of cycle " +
+                                         std::to_string(o) + " lie inside one another");
+    }
+  }
+
+  // Bridge every face; collect where curves must be cut and the bridge polylines.
+  struct FaceBridges {
+    int outer;
+    BridgedLoop loop;
+  };
+  std::vector<FaceBridges> faces;
+  std::vector<std::vector<int>> cuts(network.curves.size());
+  for (int o = 0; o < n; ++o) {
+    const auto& hs = holes_of[static_cast<size_t>(o)];
+    if (hs.empty()) continue;
+    std::vector<Polyline3> hole_loops;
+    for (int h : hs) hole_loops.push_back(boundary[static_cast<size_t>(h)].points);
+    BridgedLoop bl = bridge_interior_loops(boundary[static_cast<size_t>(o)].points, hole_loops, options);
+    for (const auto& ends : bl.bridge_origins)
+      for (const auto& [loop, sample] : ends) {
+        const CycleBoundary& b = boundary[static_cast<size_t>(loop == 0 ? o : hs[static_cast<size_t>(loop - 1)])];
+        const int curve = b.curve[static_cast<size_t>(sample)], point = b.curve_point[static_cast<size_t>(sample)];
+        const int last = static_cast<int>(network.curves[static_cast<size_t>(curve)].points.size()) - 1;
+        if (point > 0 && point < last) cuts[static_cast<size_t>(curve)].push_back(point);
+      }
+    out.has_holes[static_cast<size_t>(o)] = 1;
+    out.bridges[static_cast<size_t>(o)] = bl.bridges;
+    out.hole_points[static_cast<size_t>(o)] = hole_loops;
+    out.outer_length[static_cast<size_t>(o)] = boundary[static_cast<size_t>(o)].length;
+    faces.push_back({o, std::move(bl)});
+  }
+
+  // Cut curves: piece 0 keeps the index, the others are appended; cycles walk the pieces.
+  CurveNetwork& net = out.network;
+  std::vector<std::vector<int>> pieces(network.curves.size());
+  for (size_t c = 0; c < network.curves.size(); ++c) {
+    pieces[c] = {static_cast<int>(c)};
+    auto& cut = cuts[c];
+    if (cut.empty()) continue;
+    std::sort(cut.begin(), cut.end());
+    cut.erase(std::unique(cut.begin(), cut.end()), cut.end());
+    const Polyline3 all = network.curves[c].points;
+    cut.push_back(static_cast<int>(all.size()) - 1);
+    int from = 0;
+    for (size_t k = 0; k < cut.size(); ++k) {
+      Curve piece{network.curves[c].id + (k == 0 ? "" : "~" + std::to_string(k)),
+                  Polyline3(all.begin() + from, all.begin() + cut[k] + 1)};
+      if (k == 0) {
+        net.curves[c] = std::move(piece);
+      } else {
+        pieces[c].push_back(static_cast<int>(net.curves.size()));
+        net.curves.push_back(std::move(piece));
+        out.is_bridge.push_back(0);
+      }
+      from = cut[k];
+    }
+  }
+  for (Cycle& cycle : net.cycles) {
+    Cycle walked;
+    for (const CurveRef& r : cycle) {
+      const auto& p = pieces[static_cast<size_t>(r.curve)];
+      if (!r.reversed)
+        for (int c : p) walked.push_back({c, false});
+      else
+        for (auto it = p.rbegin(); it != p.rend(); ++it) walked.push_back({*it, true});
+    }
+    cycle = std::move(walked);
+  }
+
+  // Bridge curves and bridged cycles.
+  for (const FaceBridges& f : faces) {
+    const double tol = 1e-9 * diagonal(boundary[static_cast<size_t>(f.outer)].points);
+    const Vec3 normal = vector_area(boundary[static_cast<size_t>(f.outer)].points);
+    const auto& hs = holes_of[static_cast<size_t>(f.outer)];
+    Cycle cycle = net.cycles[static_cast<size_t>(f.outer)];
+    for (size_t h = 0; h < hs.size(); ++h) {
+      const auto& side = f.loop.bridge_sides[2 * h];
+      // The bridge's samples A..B (side 0 runs A -> B; later bridges never rotate into it).
+      Polyline3 pts;
+      for (int k = side[0];; k = (k + 1) % static_cast<int>(f.loop.loop.size())) {
+        pts.push_back(f.loop.loop[static_cast<size_t>(k)]);
+        if (k == side[1]) break;
+      }
+      const int curve = static_cast<int>(net.curves.size());
+      net.curves.push_back({"bridge " + std::to_string(f.outer) + "." + std::to_string(h), pts});
+      out.is_bridge.push_back(1);
+      Cycle hole = net.cycles[static_cast<size_t>(hs[h])];
+      if (vector_area(boundary[static_cast<size_t>(hs[h])].points).dot(normal) > 0) {
+        std::reverse(hole.begin(), hole.end());
+        for (CurveRef& r : hole) r.reversed = !r.reversed;
+      }
+      Cycle next = rotated_to(net, out.is_bridge, cycle, pts.front(), tol);
+      next.push_back({curve, false});
+      for (const CurveRef& r : rotated_to(net, out.is_bridge, hole, pts.back(), tol)) next.push_back(r);
+      next.push_back({curve, true});
+      cycle = std::move(next);
+    }
+    net.cycles[static_cast<size_t>(f.outer)] = std::move(cycle);
+  }
+  return out;
+}
+
+void add_hole_layout_options(const BridgedNetwork& bridged, int cycle, const CycleBoundary& boundary,
+                             CycleLayoutOptions& options) {
+  const size_t c = static_cast<size_t>(cycle);
+  const Cycle& refs = bridged.network.cycles[c];
+  const int steps = static_cast<int>(boundary.step_start.size());
+  for (int s = 0; s < steps; ++s)
+    if (bridged.is_bridge[static_cast<size_t>(refs[static_cast<size_t>(s)].curve)])
+      options.locked_segments.push_back(
+          {boundary.step_start[static_cast<size_t>(s)], boundary.step_start[static_cast<size_t>((s + 1) % steps)]});
+  options.segmentation = outer_scaled(options.segmentation, bridged.outer_length[c], boundary.length);
+  options.refinement.adjust_costs = hole_aware_costs(bridged.bridges[c], bridged.hole_points[c],
+                                                     vector_area(boundary.points), 1e-9 * diagonal(boundary.points));
+}
+
+std::array<int, 2> boundary_piece_range(const CycleBoundary& boundary, int from, int to, double length) {
+  const Polyline3& p = boundary.points;
+  std::vector<int> fs, ts;
+  for (size_t k = 0; k < p.size(); ++k) {
+    if (p[k] == p[static_cast<size_t>(from)]) fs.push_back(static_cast<int>(k));
+    if (p[k] == p[static_cast<size_t>(to)]) ts.push_back(static_cast<int>(k));
+  }
+  std::array<int, 2> best{from, to};
+  double err = std::numeric_limits<double>::infinity();
+  for (int f : fs)
+    for (int t : ts) {
+      double d = boundary.arc[static_cast<size_t>(t)] - boundary.arc[static_cast<size_t>(f)];
+      if (d <= 0) d += boundary.length;
+      if (std::abs(d - length) < err - 1e-12) { err = std::abs(d - length); best = {f, t}; }
+    }
+  return best;
 }
 
 }  // namespace sketchlift::quad

@@ -6,6 +6,8 @@
 
 #include "core/deadline.h"
 #include "core/mesh/poly_mesh.h"
+#include "core/quad/curve_network.h"
+#include "core/quad/cycle_boundary.h"
 #include "core/quad/cycle_layout.h"
 #include "core/quad/matching_cost.h"
 #include "core/quad/segmentation.h"
@@ -27,6 +29,11 @@ struct BridgedLoop {
   std::vector<std::array<Vec3, 2>> bridges;
   /// Both sides of every bridge as sample ranges (from, to) of `loop`, walked forward.
   std::vector<std::array<int, 2>> bridge_sides;
+  /// Per sample of `loop`: {0 outer or 1 + hole index, index into that input polyline},
+  /// {-1, -1} for a bridge's inner samples.
+  std::vector<std::array<int, 2>> origin;
+  /// Per hole: the origins (as above) of its bridge's two ends.
+  std::vector<std::array<std::array<int, 2>, 2>> bridge_origins;
 };
 
 /// Thesis 3.4: for each hole (input order) the pair of segments, one on the loop built so
@@ -53,5 +60,44 @@ struct HoledMesh {
 HoledMesh quadrangulate_with_holes(const Polyline3& outer, const std::vector<Polyline3>& holes,
                                    double edge_length, const InteriorLoopOptions& options,
                                    const Deadline& deadline);
+
+/// A curve network whose faces with holes (CurveNetwork::holes) became ordinary cycles.
+struct BridgedNetwork {
+  /// The input with every curve that a bridge ends inside cut there (its first piece keeps
+  /// the curve's index, later pieces are appended, every cycle walks the pieces), one
+  /// straight curve appended per bridge, and every outer cycle of `holes` replaced by its
+  /// bridged cycle: outer from the bridge end -> bridge -> hole -> bridge back, per hole.
+  CurveNetwork network;
+  std::vector<char> is_hole;    ///< per cycle: a hole (a boundary only, not surfaced)
+  std::vector<char> has_holes;  ///< per cycle: replaced by its bridged cycle
+  std::vector<char> is_bridge;  ///< per curve of `network`: a bridge
+  /// Per cycle with holes: its bridges (outer-side end, hole-side end), its holes' samples
+  /// and its outer loop's length (for the corner window).
+  std::vector<std::vector<std::array<Vec3, 2>>> bridges;
+  std::vector<std::vector<Polyline3>> hole_points;
+  std::vector<double> outer_length;
+};
+
+/// Thesis 3.4 inside a network: validates `network.holes` (InvalidInput at "/holes/<k>/0"
+/// or "/holes/<k>/1": unknown cycle, a cycle as its own hole, a hole listed twice, a hole
+/// that has holes, a hole sharing a curve with its outer, a hole not inside its outer face
+/// or inside another hole), bridges each outer cycle's holes (bridge_interior_loops on the
+/// cycles' boundaries, `boundary[c]` = cycle_boundary of cycle c) and rewrites the network.
+/// Deterministic.
+BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vector<CycleBoundary>& boundary,
+                                    const InteriorLoopOptions& options = {});
+
+/// Layout options for bridged cycle `cycle` of `bridged`, walked as `boundary`: every bridge
+/// step one locked segment, the bridge sides pinned to each other and pairs across a hole
+/// penalised (costs as in quadrangulate_with_holes), the corner window scaled back to the
+/// outer loop's length.
+void add_hole_layout_options(const BridgedNetwork& bridged, int cycle, const CycleBoundary& boundary,
+                             CycleLayoutOptions& options);
+
+/// The forward sample range of `boundary` that a piece of it (`length` long) runs along,
+/// given samples `from` and `to` at its ends. A bridged cycle visits each bridge end twice;
+/// among the samples at those positions the pair whose forward arc length is nearest
+/// `length` is returned. O(samples).
+std::array<int, 2> boundary_piece_range(const CycleBoundary& boundary, int from, int to, double length);
 
 }  // namespace sketchlift::quad

@@ -19,6 +19,7 @@
 #include "core/quad/cycle_boundary.h"
 #include "core/quad/cycle_layout.h"
 #include "core/quad/find_cycles.h"
+#include "core/quad/interior_loops.h"
 #include "core/quad/interval_assignment.h"
 #include "core/union_find.h"
 
@@ -152,6 +153,9 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
 
   // ---- cycles ---------------------------------------------------------------------------
   const double input_diagonal = validate_curves(input);
+  if (input.cycles.empty() && !input.holes.empty()) {
+    throw InvalidInput("/holes", "holes name cycles by index: they need explicit cycles");
+  }
   if (input.cycles.empty()) {
     result.network = find_network_cycles(input, deadline);
   } else {
@@ -171,6 +175,12 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
     deadline.check("cycles");
     boundary.push_back(cycle_boundary(net, c, CycleBoundaryOptions{join_tol}));
   }
+  // Faces with holes become bridged cycles; hole cycles are boundaries only (interior_loops.h).
+  const BridgedNetwork holes = bridge_network_holes(net, boundary);
+  if (!net.holes.empty()) {
+    result.network = holes.network;
+    for (int c = 0; c < n_cycles; ++c) boundary[static_cast<size_t>(c)] = cycle_boundary(net, c, CycleBoundaryOptions{join_tol});
+  }
   timer.done("cycles");
 
   // ---- segmentation: corners, then breakpoints per curve ----------------------------------
@@ -180,10 +190,11 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
   std::vector<std::optional<std::string>> unsurfaced(static_cast<size_t>(n_cycles));
   for (int c = 0; c < n_cycles; ++c) {
     deadline.check("segmentation");
+    if (holes.is_hole[static_cast<size_t>(c)]) continue;
     const CycleBoundary& b = boundary[static_cast<size_t>(c)];
     const Corners corners = find_corners(b.points, b.step_start, options.corners);
     corner_samples[static_cast<size_t>(c)] = corners.samples;
-    if (corners.samples.size() != 4) {
+    if (corners.samples.size() != 4 || holes.has_holes[static_cast<size_t>(c)]) {
       // Not four-cornered: the general layouter (thesis 3.2, core/quad/cycle_layout.h);
       // its boundary vertices become this cycle's breakpoints.
       CycleLayoutOptions lo;
@@ -195,6 +206,7 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
       const double min_fraction = 2 * median_spacing(b) / b.length;
       lo.refinement.min_segment_fraction = std::max(lo.refinement.min_segment_fraction, min_fraction);
       lo.segmentation.min_segment_fraction = std::max(lo.segmentation.min_segment_fraction, min_fraction);
+      if (holes.has_holes[static_cast<size_t>(c)]) add_hole_layout_options(holes, c, b, lo);
       try {
         general[static_cast<size_t>(c)] = cycle_layout(b.points, b.step_start, lo, deadline);
       } catch (const Unsolvable& e) {
@@ -366,6 +378,7 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
     std::vector<PatchLayout> patches;
     for (int c = 0; c < n_cycles; ++c) {
       if (unsurfaced[static_cast<size_t>(c)]) continue;
+      if (holes.is_hole[static_cast<size_t>(c)]) continue;
       const CycleBoundary& b = boundary[static_cast<size_t>(c)];
       const auto& corners = corner_samples[static_cast<size_t>(c)];
       if (general[static_cast<size_t>(c)]) {
@@ -385,7 +398,9 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
         for (size_t e = 0; e < l.curves.size(); ++e) {
           const int from = l.curve_ends[e][0], to = l.curve_ends[e][1];
           if (l.curve_segment[e] >= 0) {
-            curve_uses[e] = walk(c, sample[static_cast<size_t>(from)], sample[static_cast<size_t>(to)]);
+            std::array<int, 2> ends{sample[static_cast<size_t>(from)], sample[static_cast<size_t>(to)]};
+            if (holes.has_holes[static_cast<size_t>(c)]) ends = boundary_piece_range(b, ends[0], ends[1], polyline_length(l.curves[e]));
+            curve_uses[e] = walk(c, ends[0], ends[1]);
           } else {
             Span sp;
             sp.points = l.curves[e];
@@ -626,6 +641,9 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
       rep.irregular_vertices = l->irregular_vertices;
       rep.matching_cost = l->matching_cost;
       irregular += l->irregular_vertices;
+    } else if (holes.is_hole[static_cast<size_t>(c)]) {
+      rep.segments = 0;  // surfaced with its outer cycle, which reports the bridged layout
+      rep.patches = 0;
     } else {
       rep.segments = 4;
       rep.pairs = {{0, 2}, {1, 3}};
@@ -634,6 +652,10 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
       rep.matching_cost = 0;  // the only pairing of four sides; nothing was matched
     }
     result.cycles.push_back(std::move(rep));
+  }
+  if (!input.holes.empty()) {  // report the cycles as given, not their bridged pieces
+    for (int c = 0; c < n_cycles; ++c) result.cycles[static_cast<size_t>(c)].curves = input.cycles[static_cast<size_t>(c)];
+    result.network = input;
   }
   deadline.check("mesh checks");
   const MeshCheck check = check_mesh(result.mesh);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <string>
 
 #include "api/errors.h"
@@ -192,6 +193,45 @@ TEST(CurvesRequest, ObjBodyBecomesCurvesNamedByIndex) {
   EXPECT_EQ(r.network.curves[0].id, "0");
   EXPECT_EQ(r.network.curves[0].points.size(), 3u);
   EXPECT_THROW(parse_curves_body("v 0 0 0\n", "model/obj", {}), InvalidInput);
+}
+
+/// Three cycles over curves a/b (two curves each, only their count matters here) plus `holes`.
+std::string with_holes(const std::string& holes, bool cycles = true) {
+  return std::string(R"({"curves": [{"id": "a", "points": [[0,0,0],[1,0,0]]},
+                                    {"id": "b", "points": [[1,0,0],[0,0,0]]}],)") +
+         (cycles ? R"("cycles": [["a", "b"], ["a", "b"], ["a", "b"]],)" : "") + R"("holes": )" + holes + "}";
+}
+
+TEST(CurvesRequest, HolesAreParsed) {
+  const auto r = parse_curves_request(with_holes("[[0, 1], [0, 2]]"), {});
+  ASSERT_EQ(r.network.holes.size(), 2u);
+  EXPECT_EQ(r.network.holes[0], (std::array<int, 2>{0, 1}));
+  EXPECT_EQ(r.network.holes[1], (std::array<int, 2>{0, 2}));
+  EXPECT_TRUE(parse_curves_request(with_holes("[]"), {}).network.holes.empty());
+  EXPECT_TRUE(parse_curves_request(kSquare, {}).network.holes.empty());
+}
+
+TEST(CurvesRequest, BadHolesNameTheirPointer) {
+  EXPECT_EQ(pointer_of<InvalidInput>(with_holes("{}")), "/holes");
+  EXPECT_EQ(pointer_of<InvalidInput>(with_holes("[[0, 1]]", false)), "/holes");  // needs cycles
+  EXPECT_EQ(pointer_of<InvalidInput>(with_holes("[[0]]")), "/holes/0");
+  EXPECT_EQ(pointer_of<InvalidInput>(with_holes("[3]")), "/holes/0");
+  EXPECT_EQ(pointer_of<InvalidInput>(with_holes("[[0, 1, 2]]")), "/holes/0");
+  EXPECT_EQ(pointer_of<InvalidInput>(with_holes("[[0, 3]]")), "/holes/0/1");   // unknown cycle
+  EXPECT_EQ(pointer_of<InvalidInput>(with_holes("[[-1, 1]]")), "/holes/0/0");
+  EXPECT_EQ(pointer_of<InvalidInput>(with_holes("[[0, 1.5]]")), "/holes/0/1");
+  EXPECT_EQ(pointer_of<InvalidInput>(with_holes("[[0, \"1\"]]")), "/holes/0/1");
+  EXPECT_EQ(pointer_of<InvalidInput>(with_holes("[[0, 18446744073709551615]]")), "/holes/0/1");
+  EXPECT_EQ(pointer_of<InvalidInput>(with_holes("[[1, 1]]")), "/holes/0/1");   // its own hole
+  EXPECT_EQ(pointer_of<InvalidInput>(with_holes("[[0, 1], [2, 1]]")), "/holes/1/1");  // a hole twice
+  EXPECT_EQ(pointer_of<InvalidInput>(with_holes("[[0, 1], [1, 2]]")), "/holes/1/0");  // a hole as outer
+  try {
+    parse_curves_request(with_holes("[[0, 1], [0, 1]]"), {});
+    FAIL();
+  } catch (const InvalidInput& e) {
+    ASSERT_EQ(e.where().size(), 1u);
+    EXPECT_EQ(e.where()[0].message, "cycle 1 is already a hole (holes/0)");
+  }
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "core/mesh/mesh_checks.h"
 #include "core/mesh/quad_quality.h"
 #include "core/quad/closed_curve.h"
+#include "core/quad/quadrangulate.h"
 #include "quad_test_shapes.h"
 
 namespace sketchlift::quad {
@@ -84,11 +85,10 @@ TEST(InteriorLoops, TwoHolesBridgesCrossNoLoop) {
 
 TEST(InteriorLoops, LockedBridgeSidesStayOneSegmentEach) {
   const Polyline3 outer = polygon2({{0, 0}, {3, 0}, {3, 3}, {0, 3}});
-  const Polyline3 hole = polygon2({{0.8, 1}, {1.8, 1}, {1.8, 2}, {0.8, 2}});
-  const BridgedLoop b = bridge_interior_loops(outer, {hole});
-  CycleLayoutOptions lo;
-  lo.locked_segments = b.bridge_sides;
-  const CycleLayout l = cycle_layout(b.loop, b.joins, lo, Deadline::never());
+  const Polyline3 hole = polygon2({{1, 1}, {2, 1}, {2, 2}, {1, 2}});
+  const HoledMesh r = quadrangulate_with_holes(outer, {hole}, 0.1, {}, Deadline::never());
+  const BridgedLoop& b = r.bridged;
+  const CycleLayout& l = r.layout;
   const ClosedCurve c = make_closed_curve(b.loop);
   for (const auto& side : b.bridge_sides) {
     const double from = c.arc[static_cast<size_t>(side[0])];
@@ -246,7 +246,9 @@ TEST_P(HoledFace, MeshesWatertightUnfoldedAndWelded) {
       EXPECT_LT(d, 1e-9);
       for (const auto& br : r.bridged.bridges) {
         const double t = (x - br[0]).dot(br[1] - br[0]) / (br[1] - br[0]).squaredNorm();
-        if (t > 1e-6 && t < 1 - 1e-6) EXPECT_GT((br[0] + t * (br[1] - br[0]) - x).norm(), 1e-7);
+        if (t > 1e-6 && t < 1 - 1e-6) {
+          EXPECT_GT((br[0] + t * (br[1] - br[0]) - x).norm(), 1e-7);
+        }
       }
       ++boundary_vertices;
     }
@@ -275,6 +277,94 @@ TEST_P(RefusedHoledFace, IsUnsolvableNotFolded) {
 INSTANTIATE_TEST_SUITE_P(Shapes, RefusedHoledFace,
                          ::testing::Values("circle_in_square", "two_holes", "letter_a"),
                          [](const auto& info) { return std::string(info.param); });
+
+// ---- faces with holes inside a curve network (CurveNetwork::holes, quadrangulate) --------
+
+/// A square [x0, x1] x [y0, y1] as four curves (bottom, right, top, left: counter-clockwise)
+/// appended to `net`; returns the cycle over them.
+Cycle square_curves(CurveNetwork& net, const std::string& name, double x0, double y0, double x1, double y1) {
+  const std::array<Vec3, 4> c = {Vec3(x0, y0, 0), Vec3(x1, y0, 0), Vec3(x1, y1, 0), Vec3(x0, y1, 0)};
+  Cycle cycle;
+  for (int k = 0; k < 4; ++k) {
+    const int samples = 1 + static_cast<int>(std::ceil((c[(k + 1) % 4] - c[k]).norm() / 0.05));
+    cycle.push_back({static_cast<int>(net.curves.size()), false});
+    net.curves.push_back({name + std::to_string(k), test::line(c[k], c[(k + 1) % 4], samples)});
+  }
+  return cycle;
+}
+
+TEST(InteriorLoopsNetwork, SquareWithHoleMeshesAsOneFace) {
+  CurveNetwork net;
+  net.cycles.push_back(square_curves(net, "o", 0, 0, 3, 3));
+  net.cycles.push_back(square_curves(net, "h", 1, 1, 2, 2));
+  net.holes = {{0, 1}};
+  QuadrangulateOptions o;
+  o.edge_length = 0.1;
+  const Quadrangulation q = quadrangulate(net, o, Deadline::never());
+  const MeshCheck check = check_mesh(q.mesh);
+  EXPECT_TRUE(q.watertight);
+  EXPECT_EQ(check.boundary_loops, 2);
+  EXPECT_GT(q.min_scaled_jacobian, 0.5);
+  double area = 0;
+  for (const auto& f : q.mesh.faces)
+    area += 0.5 * (q.mesh.vertices[f[2]] - q.mesh.vertices[f[0]]).cross(q.mesh.vertices[f[3]] - q.mesh.vertices[f[1]]).z();
+  EXPECT_NEAR(area, 8.0, 1e-9);  // straight sides: the quads tile the face exactly
+  ASSERT_EQ(q.cycles.size(), 2u);
+  EXPECT_EQ(q.cycles[0].patches, 5);  // a ring of patches round the hole
+  EXPECT_EQ(q.cycles[0].segments, 12);
+  EXPECT_EQ(q.cycles[1].patches, 0);  // the hole is a boundary only
+  EXPECT_EQ(q.cycles[1].segments, 0);
+  // Reported as given: four curves each, the network as given.
+  EXPECT_EQ(q.cycles[0].curves.size(), 4u);
+  EXPECT_EQ(q.network.curves.size(), 8u);
+  int patches0 = 0;
+  for (const Patch& p : q.patches) patches0 += p.cycle == 0;
+  EXPECT_EQ(patches0, 5);
+}
+
+TEST(InteriorLoopsNetwork, FilledHoleWeldsWithItsFace) {
+  CurveNetwork net;
+  net.cycles.push_back(square_curves(net, "o", 0, 0, 3, 3));
+  net.cycles.push_back(square_curves(net, "h", 1, 1, 2, 2));
+  net.cycles.push_back(net.cycles[1]);  // the same curves again: a face filling the hole
+  net.holes = {{0, 1}};
+  QuadrangulateOptions o;
+  o.edge_length = 0.1;
+  const Quadrangulation q = quadrangulate(net, o, Deadline::never());
+  const MeshCheck check = check_mesh(q.mesh);
+  EXPECT_TRUE(q.watertight);
+  EXPECT_EQ(check.boundary_loops, 1);  // welded along the hole's curves
+  EXPECT_EQ(check.t_junctions, 0);
+  EXPECT_GT(q.min_scaled_jacobian, 0.5);
+  EXPECT_EQ(q.cycles[2].patches, 1);
+}
+
+TEST(InteriorLoopsNetwork, BadHolesAreInvalidInputAtTheirPointer) {
+  CurveNetwork net;
+  net.cycles.push_back(square_curves(net, "o", 0, 0, 3, 3));
+  net.cycles.push_back(square_curves(net, "h", 1, 1, 2, 2));
+  net.cycles.push_back(square_curves(net, "x", 5, 5, 6, 6));  // outside the face
+  auto pointer_of = [&](std::vector<std::array<int, 2>> holes) -> std::string {
+    CurveNetwork n = net;
+    n.holes = std::move(holes);
+    try {
+      quadrangulate(n, {}, Deadline::never());
+    } catch (const InvalidInput& e) {
+      return e.where().front().pointer;
+    }
+    return "no error";
+  };
+  EXPECT_EQ(pointer_of({{0, 7}}), "/holes/0/1");
+  EXPECT_EQ(pointer_of({{-1, 1}}), "/holes/0/0");
+  EXPECT_EQ(pointer_of({{0, 0}}), "/holes/0/1");
+  EXPECT_EQ(pointer_of({{0, 1}, {2, 1}}), "/holes/1/1");   // a hole twice
+  EXPECT_EQ(pointer_of({{0, 1}, {1, 2}}), "/holes/1/0");   // a hole with a hole
+  EXPECT_EQ(pointer_of({{0, 2}}), "/holes/0/1");           // not inside
+  CurveNetwork found = net;
+  found.cycles.clear();
+  found.holes = {{0, 1}};
+  EXPECT_THROW(quadrangulate(found, {}, Deadline::never()), InvalidInput);
+}
 
 TEST(InteriorLoops, DegenerateHolesAreInvalidInput) {
   const Polyline3 outer = polygon2({{0, 0}, {3, 0}, {3, 3}, {0, 3}});

@@ -55,6 +55,50 @@ TEST_F(QuadrangulateHttpTest, UnitSquareGivesAQuadMeshOnTheSquare) {
   expect_alive(server_);
 }
 
+TEST_F(QuadrangulateHttpTest, FaceWithAHoleIsOneWatertightSurface) {
+  // A 3x3 square with a 1x1 square hole, each one closed curve.
+  auto square = [](double a, double b) {
+    json pts = json::array();
+    for (int k = 0; k <= 40; ++k) {
+      const double t = (b - a) * (k % 10) / 10.0;
+      const int side = k / 10 % 4;
+      const double x = side == 0 ? a + t : side == 1 ? b : side == 2 ? b - t : a;
+      const double y = side == 0 ? a : side == 1 ? a + t : side == 2 ? b : b - t;
+      pts.push_back({x, y, 0});
+    }
+    return pts;
+  };
+  const json request = {{"curves", {{{"id", "outer"}, {"points", square(0, 3)}}, {{"id", "hole"}, {"points", square(1, 2)}}}},
+                        {"cycles", {{"outer"}, {"hole"}}},
+                        {"holes", {{0, 1}}},
+                        {"options", {{"edge_length", 0.25}}}};
+  auto c = server_.client();
+  auto r = c.Post("/v1/quadrangulate", request.dump(), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const json doc = json::parse(r->body);
+  EXPECT_TRUE(doc["stats"]["watertight"].get<bool>());
+  EXPECT_EQ(doc["cycles"][0]["curves"], json({"outer"}));
+  EXPECT_GT(doc["cycles"][0]["patches"].get<int>(), 0);
+  EXPECT_EQ(doc["cycles"][1]["patches"], 0);  // the hole is a boundary only
+  // No quad covers the hole: every face centre lies outside the open square (1, 2)^2.
+  const auto& v = doc["mesh"]["vertices"];
+  double area = 0;
+  for (const auto& f : doc["mesh"]["faces"]) {
+    double cx = 0, cy = 0;
+    for (const auto& i : f) {
+      cx += v[i.get<std::size_t>()][0].get<double>() / 4;
+      cy += v[i.get<std::size_t>()][1].get<double>() / 4;
+    }
+    EXPECT_FALSE(cx > 1 && cx < 2 && cy > 1 && cy < 2) << cx << " " << cy;
+    auto p = [&](int k) { return v[f[k].get<std::size_t>()]; };
+    area += 0.5 * ((p(2)[0].get<double>() - p(0)[0].get<double>()) * (p(3)[1].get<double>() - p(1)[1].get<double>()) -
+                   (p(2)[1].get<double>() - p(0)[1].get<double>()) * (p(3)[0].get<double>() - p(1)[0].get<double>()));
+  }
+  EXPECT_NEAR(std::abs(area), 8.0, 1e-6);
+  expect_alive(server_);
+}
+
 TEST_F(QuadrangulateHttpTest, ObjFormatKeepsQuads) {
   auto c = server_.client();
   auto r = c.Post("/v1/quadrangulate?format=obj", unit_square_request().dump(), "application/json");
