@@ -623,6 +623,59 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
     }
   }
 
+  // A found cycle whose quads fold (scaled Jacobian <= 0) is left out and reported like one
+  // the layouter could not surface: its layout does not fit the face. Requested cycles
+  // keep their quads (the caller sees min_scaled_jacobian).
+  if (input.cycles.empty()) {
+    const QuadQuality quality = quad_quality(result.mesh);
+    std::vector<char> folded(static_cast<size_t>(n_cycles), 0);
+    for (const Patch& p : result.patches) {
+      for (int f = p.first_face; f < p.first_face + p.grid[0] * p.grid[1]; ++f) {
+        if (!(quality.face_min[static_cast<size_t>(f)] > 0)) folded[static_cast<size_t>(p.cycle)] = 1;
+      }
+    }
+    if (std::find(folded.begin(), folded.end(), 1) != folded.end()) {
+      PolyMesh& mesh = result.mesh;
+      PolyMesh kept;
+      std::vector<Patch> kept_patches;
+      for (Patch p : result.patches) {
+        if (folded[static_cast<size_t>(p.cycle)]) continue;
+        const int first = static_cast<int>(kept.faces.size());
+        for (int f = p.first_face; f < p.first_face + p.grid[0] * p.grid[1]; ++f) kept.faces.push_back(mesh.faces[static_cast<size_t>(f)]);
+        p.first_face = first;
+        kept_patches.push_back(p);
+      }
+      std::vector<int> remap(mesh.vertices.size(), -1);
+      for (const auto& f : kept.faces) {
+        for (int v : f) remap[static_cast<size_t>(v)] = 0;
+      }
+      for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+        if (remap[v] == 0) {
+          remap[v] = static_cast<int>(kept.vertices.size());
+          kept.vertices.push_back(mesh.vertices[v]);
+        }
+      }
+      for (auto& f : kept.faces) {
+        for (int& v : f) v = remap[static_cast<size_t>(v)];
+      }
+      for (Patch& p : kept_patches) {
+        for (int& v : p.corners) v = remap[static_cast<size_t>(v)];
+      }
+      for (int c = 0; c < n_cycles; ++c) {
+        auto& sv = segment_vertices[static_cast<size_t>(c)];
+        if (folded[static_cast<size_t>(c)]) {
+          sv.clear();
+          segment_samples[static_cast<size_t>(c)].clear();
+          general[static_cast<size_t>(c)].reset();
+          unsurfaced[static_cast<size_t>(c)] = "its quads fold (scaled Jacobian <= 0): the quad layout found does not fit this face";
+        }
+        for (int& v : sv) v = v < 0 ? -1 : remap[static_cast<size_t>(v)];
+      }
+      mesh = std::move(kept);
+      result.patches = std::move(kept_patches);
+    }
+  }
+
   int irregular = 0;
   for (int c = 0; c < n_cycles; ++c) {
     CycleReport rep;
