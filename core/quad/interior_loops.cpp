@@ -456,14 +456,14 @@ BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vect
                                     const InteriorLoopOptions& options) {
   const int n = static_cast<int>(network.cycles.size());
   BridgedNetwork out;
-  out.network = network;
   out.is_hole.assign(static_cast<size_t>(n), 0);
   out.has_holes.assign(static_cast<size_t>(n), 0);
   out.is_bridge.assign(network.curves.size(), 0);
   out.bridges.resize(static_cast<size_t>(n));
   out.hole_points.resize(static_cast<size_t>(n));
   out.outer_length.assign(static_cast<size_t>(n), 0);
-  if (network.holes.empty()) return out;
+  if (network.holes.empty()) return out;  // `network` left empty: nothing to rewrite
+  out.network = network;
   std::vector<std::vector<int>> holes_of(static_cast<size_t>(n));
   std::vector<int> listed_at(static_cast<size_t>(n), -1);
   auto at = [](size_t k, int e) { return "/holes/" + std::to_string(k) + "/" + std::to_string(e); };

@@ -67,6 +67,7 @@ struct BridgedNetwork {
   /// the curve's index, later pieces are appended, every cycle walks the pieces), one
   /// straight curve appended per bridge, and every outer cycle of `holes` replaced by its
   /// bridged cycle: outer from the bridge end -> bridge -> hole -> bridge back, per hole.
+  /// Left empty when the input has no holes (nothing to rewrite).
   CurveNetwork network;
   std::vector<char> is_hole;    ///< per cycle: a hole (a boundary only, not surfaced)
   std::vector<char> has_holes;  ///< per cycle: replaced by its bridged cycle

@@ -270,6 +270,7 @@ TEST_P(RefusedHoledFace, IsUnsolvableNotFolded) {
     quadrangulate_with_holes(face.outer, face.holes, 0.1, {}, Deadline::never());
     ADD_FAILURE() << "expected Unsolvable";
   } catch (const Unsolvable& e) {
+    std::cout << GetParam() << ": " << e.what() << "\n";
     EXPECT_EQ(e.where().front().pointer, "/holes");
   }
 }
