@@ -191,6 +191,23 @@ TEST(CycleLayout, LetterCIsMeshed) {
   check(polygon2({{0, 0}, {2, 0}, {2, 0.5}, {0.5, 0.5}, {0.5, 1.5}, {2, 1.5}, {2, 2}, {0, 2}}), {});
 }
 
+TEST(CycleLayout, HalfDiskSmoothSplitsMergeIntoOnePatch) {
+  // Refinement cuts the arc and the diameter at smooth points into 6 segments whose
+  // (i, j), (i+1, j-1) chords are parallel neighbours; merging them (thesis 3.2.2) leaves
+  // one patch, and a better one (min scaled Jacobian 0.71 -> 0.92).
+  Polyline3 loop;
+  for (int k = 0; k < 60; ++k) loop.emplace_back(-1 + 2.0 * k / 60, 0, 0);
+  for (int k = 0; k < 100; ++k) loop.emplace_back(std::cos(std::numbers::pi * k / 100), std::sin(std::numbers::pi * k / 100), 0);
+  const CycleLayout merged = check(loop, {1, 0, 4});
+  EXPECT_EQ(merged.merged_polychords, 1);
+  CycleLayoutOptions off;
+  off.merge.enabled = false;
+  const CycleLayout plain = cycle_layout(loop, {}, off, Deadline::never());
+  EXPECT_EQ(plain.patches.size(), 2u);
+  EXPECT_EQ(plain.segments(), 6);
+  EXPECT_GT(merged.min_scaled_jacobian, plain.min_scaled_jacobian + 0.1);
+}
+
 TEST(CycleLayout, SnappedBreaksLieOnInputSamples) {
   const Polyline3 loop = test::regular_polygon(5, 0.03);
   CycleLayoutOptions o;
