@@ -252,7 +252,8 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
   for (size_t k = 0; k < outer.size(); ++k) out.origin.push_back({0, static_cast<int>(k)});
   std::vector<char> on_bridge(outer.size(), 0);
   for (size_t h = 0; h < holes.size(); ++h) {
-    const std::string where = "/holes/" + std::to_string(h);
+    const std::string where =
+        h < options.hole_pointers.size() ? options.hole_pointers[h] : "/holes/" + std::to_string(h);
     Polyline3 hole = holes[h];
     if (hole.size() < 3) throw InvalidInput(where, "a hole needs at least 3 points");
     const Vec3 ha = vector_area(hole);
@@ -299,6 +300,7 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
       break;
     }
     if (bi < 0) throw Unsolvable(where, "no straight bridge from this hole to the face crosses no other loop");
+    if (!(std::sqrt(d2) > 1e-9 * diam)) throw InvalidInput(where, "the hole touches the loop it would be bridged to");
     const Vec3 A = out.loop[pa], B = hole[pb];
     const int n = std::max(2, static_cast<int>(std::round(std::sqrt(d2) / step)));
     Polyline3 bridge;  // interior samples A -> B
@@ -498,6 +500,26 @@ BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vect
     for (const Vec2& x : hole)
       if (!inside(x, outer))
         throw InvalidInput(at(k, 1), "cycle " + std::to_string(h) + " is not inside its outer cycle " + std::to_string(o));
+    // A hole touching its outer loop or another hole (a sample of one within 1e-6 of the
+    // face's diagonal of a sample of the other) would make the bridged cycle visit a point
+    // twice more than its bridges do.
+    {
+      const double tol = 1e-6 * diagonal(boundary[static_cast<size_t>(o)].points);
+      std::vector<std::pair<Vec3, int>> pts;
+      for (const Vec3& x : boundary[static_cast<size_t>(h)].points) pts.emplace_back(x, 0);
+      for (const Vec3& x : boundary[static_cast<size_t>(o)].points) pts.emplace_back(x, 1);
+      for (int g : holes_of[static_cast<size_t>(o)])
+        if (g != h)
+          for (const Vec3& x : boundary[static_cast<size_t>(g)].points) pts.emplace_back(x, 1);
+      std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+        return a.first.x() != b.first.x() ? a.first.x() < b.first.x() : a.second < b.second;
+      });
+      for (size_t i = 0; i < pts.size(); ++i)
+        for (size_t j = i + 1; j < pts.size() && pts[j].first.x() - pts[i].first.x() <= tol; ++j)
+          if (pts[i].second != pts[j].second && (pts[i].first - pts[j].first).norm() <= tol)
+            throw InvalidInput(at(k, 1), "cycle " + std::to_string(h) + " touches its outer cycle " +
+                                             std::to_string(o) + " or another of its holes");
+    }
     for (int g : holes_of[static_cast<size_t>(o)]) {
       if (g == h) continue;
       const std::vector<Vec2> other = flat_loop(g);
@@ -518,8 +540,13 @@ BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vect
     const auto& hs = holes_of[static_cast<size_t>(o)];
     if (hs.empty()) continue;
     std::vector<Polyline3> hole_loops;
-    for (int h : hs) hole_loops.push_back(boundary[static_cast<size_t>(h)].points);
-    BridgedLoop bl = bridge_interior_loops(boundary[static_cast<size_t>(o)].points, hole_loops, options);
+    InteriorLoopOptions face_options = options;
+    face_options.hole_pointers.clear();
+    for (int h : hs) {
+      hole_loops.push_back(boundary[static_cast<size_t>(h)].points);
+      face_options.hole_pointers.push_back(at(static_cast<size_t>(listed_at[static_cast<size_t>(h)]), 1));
+    }
+    BridgedLoop bl = bridge_interior_loops(boundary[static_cast<size_t>(o)].points, hole_loops, face_options);
     for (const auto& ends : bl.bridge_origins)
       for (const auto& [loop, sample] : ends) {
         const CycleBoundary& b = boundary[static_cast<size_t>(loop == 0 ? o : hs[static_cast<size_t>(loop - 1)])];

@@ -2,6 +2,7 @@
 // (thesis 3.4, "faces with interior loops").
 #pragma once
 #include <array>
+#include <string>
 #include <vector>
 
 #include "core/deadline.h"
@@ -19,6 +20,9 @@ struct InteriorLoopOptions {
   MatchingCostOptions cost;          ///< c_ij of thesis 3.2.1 (core/quad/matching_cost.h)
   /// Spacing of the bridge samples; <= 0: the mean sample spacing of the outer loop. Ours.
   double bridge_step = 0;
+  /// JSON pointer named by errors about hole h (default "/holes/<h>"); the network path
+  /// names the request's "/holes/<k>/1".
+  std::vector<std::string> hole_pointers;
 };
 
 /// One cycle made of an outer loop and its holes.

@@ -345,6 +345,7 @@ TEST(InteriorLoopsNetwork, BadHolesAreInvalidInputAtTheirPointer) {
   net.cycles.push_back(square_curves(net, "o", 0, 0, 3, 3));
   net.cycles.push_back(square_curves(net, "h", 1, 1, 2, 2));
   net.cycles.push_back(square_curves(net, "x", 5, 5, 6, 6));  // outside the face
+  net.cycles.push_back(square_curves(net, "t", 0, 1, 1, 2));  // touching the outer loop
   auto pointer_of = [&](std::vector<std::array<int, 2>> holes) -> std::string {
     CurveNetwork n = net;
     n.holes = std::move(holes);
@@ -361,6 +362,7 @@ TEST(InteriorLoopsNetwork, BadHolesAreInvalidInputAtTheirPointer) {
   EXPECT_EQ(pointer_of({{0, 1}, {2, 1}}), "/holes/1/1");   // a hole twice
   EXPECT_EQ(pointer_of({{0, 1}, {1, 2}}), "/holes/1/0");   // a hole with a hole
   EXPECT_EQ(pointer_of({{0, 2}}), "/holes/0/1");           // not inside
+  EXPECT_EQ(pointer_of({{0, 3}}), "/holes/0/1");           // touching the outer loop
   CurveNetwork found = net;
   found.cycles.clear();
   found.holes = {{0, 1}};
