@@ -24,4 +24,12 @@ struct QuadQuality {
 /// Scaled Jacobians of every quad face of `mesh`. O(faces).
 QuadQuality quad_quality(const PolyMesh& mesh);
 
+/// Per face of `mesh`: 1 when it folds, else 0. A face folds when its scaled Jacobian is
+/// <= 0 (quads), or when it shares an edge with a face of the same group whose normal
+/// ((p2-p0) x (p3-p1) for quads, (p1-p0) x (p2-p0) for triangles) points the opposite way:
+/// an overlap the scaled Jacobian misses, since it measures each quad against its own
+/// normal. `group` has one entry per face (e.g. its cycle); faces of different groups may
+/// meet at any angle (a sharp crease between two cycles is not a fold). O(faces log faces).
+std::vector<char> folded_faces(const PolyMesh& mesh, const std::vector<int>& group);
+
 }  // namespace sketchlift

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <map>
 #include <string>
 
 #include "core/errors.h"
@@ -209,30 +208,6 @@ std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> hole_awa
   };
 }
 
-/// Interior edges whose two quads face opposite ways (normals (p2-p0) x (p3-p1) with a
-/// negative dot product): a layout folded over itself. The scaled Jacobian alone misses it,
-/// since it measures each quad against its own normal.
-int folded_edges(const PolyMesh& mesh) {
-  std::vector<Vec3> normal;
-  normal.reserve(mesh.faces.size());
-  for (const auto& f : mesh.faces) {
-    const auto& v = mesh.vertices;
-    normal.push_back(f.size() == 4 ? Vec3((v[f[2]] - v[f[0]]).cross(v[f[3]] - v[f[1]]))
-                                   : Vec3((v[f[1]] - v[f[0]]).cross(v[f[2]] - v[f[0]])));
-  }
-  std::map<std::pair<int, int>, int> first;
-  int folds = 0;
-  for (size_t i = 0; i < mesh.faces.size(); ++i) {
-    const auto& f = mesh.faces[i];
-    for (size_t k = 0; k < f.size(); ++k) {
-      const auto key = std::minmax(f[k], f[(k + 1) % f.size()]);
-      const auto [it, fresh] = first.emplace(key, static_cast<int>(i));
-      if (!fresh && normal[static_cast<size_t>(it->second)].dot(normal[i]) < 0) ++folds;
-    }
-  }
-  return folds;
-}
-
 }  // namespace
 
 BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Polyline3>& holes,
@@ -394,17 +369,14 @@ HoledMesh quadrangulate_with_holes(const Polyline3& outer, const std::vector<Pol
   out.mesh = weld_vertices(mesh, 1e-7 * diam).mesh;
   // Never hand back a folded or cracked answer.
   const MeshCheck check = check_mesh(out.mesh);
-  const double min_jacobian = quad_quality(out.mesh).min;
-  const int folds = folded_edges(out.mesh);
+  const std::vector<char> folded = folded_faces(out.mesh, std::vector<int>(out.mesh.faces.size(), 0));
+  const auto folds = std::count(folded.begin(), folded.end(), 1);
   if (!check.watertight || check.boundary_loops != 1 + static_cast<int>(holes.size()))
     throw Unsolvable("/holes", "the face with holes did not mesh into one welded surface with " +
                                    std::to_string(1 + holes.size()) + " boundary loops");
   if (folds > 0)
     throw Unsolvable("/holes", "the layout of the face with holes folds over itself (" + std::to_string(folds) +
-                                   " edges between quads facing opposite ways); not supported for this face yet");
-  if (!(min_jacobian > 0))
-    throw Unsolvable("/holes", "the layout of the face with holes folds (minimum scaled Jacobian " +
-                                   std::to_string(min_jacobian) + "); not supported yet");
+                                   " quads fold); not supported for this face yet");
   return out;
 }
 

@@ -144,7 +144,69 @@ struct StageTimer {
   }
 };
 
+/// Inserts evenly spaced points into every curve edge longer than diagonal / 400 (or longer,
+/// so that the network gains at most ~200,000 points), leaving the geometry unchanged. A
+/// polygon given by its corners alone has too few samples for the layouter's segment breaks,
+/// which lie on samples (docs/design/networks.md).
+void densify_curves(CurveNetwork& network, double diagonal) {
+  double total = 0;
+  for (const Curve& c : network.curves) total += polyline_length(c.points);
+  const double spacing = std::max(diagonal / 400.0, total / 200000.0);
+  for (Curve& c : network.curves) {
+    Polyline3 out;
+    out.reserve(c.points.size());
+    for (size_t k = 0; k + 1 < c.points.size(); ++k) {
+      const Vec3 a = c.points[k], b = c.points[k + 1];
+      const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
+      for (int i = 0; i < pieces; ++i) out.push_back(a + (b - a) * (static_cast<double>(i) / pieces));
+    }
+    out.push_back(c.points.back());
+    c.points = std::move(out);
+  }
+}
+
+/// Removes the faces of the patches of every cycle c with drop[c] (and those patches), then
+/// every vertex no face uses, keeping order; renumbers patch corners and first faces and the
+/// cycles' segment vertices (those of a dropped cycle are cleared).
+void drop_cycles(Quadrangulation& result, std::vector<std::vector<int>>& segment_vertices,
+                 const std::vector<char>& drop) {
+  PolyMesh& mesh = result.mesh;
+  PolyMesh kept;
+  std::vector<Patch> kept_patches;
+  for (Patch p : result.patches) {
+    if (drop[static_cast<size_t>(p.cycle)]) continue;
+    const int first = static_cast<int>(kept.faces.size());
+    for (int f = p.first_face; f < p.first_face + p.grid[0] * p.grid[1]; ++f)
+      kept.faces.push_back(std::move(mesh.faces[static_cast<size_t>(f)]));
+    p.first_face = first;
+    kept_patches.push_back(p);
+  }
+  std::vector<int> remap(mesh.vertices.size(), -1);
+  for (const auto& f : kept.faces) {
+    for (int v : f) remap[static_cast<size_t>(v)] = 0;
+  }
+  for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+    if (remap[v] == 0) {
+      remap[v] = static_cast<int>(kept.vertices.size());
+      kept.vertices.push_back(mesh.vertices[v]);
+    }
+  }
+  for (auto& f : kept.faces) {
+    for (int& v : f) v = remap[static_cast<size_t>(v)];
+  }
+  for (Patch& p : kept_patches) {
+    for (int& v : p.corners) v = remap[static_cast<size_t>(v)];
+  }
+  for (size_t c = 0; c < segment_vertices.size(); ++c) {
+    if (drop[c]) segment_vertices[c].clear();
+    for (int& v : segment_vertices[c]) v = v < 0 ? -1 : remap[static_cast<size_t>(v)];
+  }
+  mesh = std::move(kept);
+  result.patches = std::move(kept_patches);
+}
+
 }  // namespace
+
 
 Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOptions& options,
                               const Deadline& deadline) {
@@ -161,8 +223,9 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
   } else {
     result.network = input;
   }
+  const double diagonal = input.cycles.empty() ? validate_curves(result.network) : input_diagonal;
+  densify_curves(result.network, diagonal);
   const CurveNetwork& net = result.network;
-  const double diagonal = input.cycles.empty() ? validate_curves(net) : input_diagonal;
   const double h = (options.edge_length > 0 && std::isfinite(options.edge_length))
                        ? options.edge_length
                        : diagonal / 50.0;
@@ -598,82 +661,30 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
 
     // Drop vertices no face uses (span samples replaced by a resampled side), keeping order.
     const bool skipped_any = std::any_of(unsurfaced.begin(), unsurfaced.end(), [](const auto& u) { return u.has_value(); });
-    if (!counts.violated.empty() || skipped_any) {
-      std::vector<int> remap(mesh.vertices.size(), -1);
-      for (const auto& f : mesh.faces) {
-        for (int v : f) remap[static_cast<size_t>(v)] = 0;
-      }
-      std::vector<Vec3> kept;
-      for (size_t v = 0; v < mesh.vertices.size(); ++v) {
-        if (remap[v] == 0) {
-          remap[v] = static_cast<int>(kept.size());
-          kept.push_back(mesh.vertices[v]);
-        }
-      }
-      mesh.vertices = std::move(kept);
-      for (auto& f : mesh.faces) {
-        for (int& v : f) v = remap[static_cast<size_t>(v)];
-      }
-      for (Patch& p : result.patches) {
-        for (int& v : p.corners) v = remap[static_cast<size_t>(v)];
-      }
-      for (auto& sv : segment_vertices) {
-        for (int& v : sv) v = v < 0 ? -1 : remap[static_cast<size_t>(v)];
-      }
-    }
+    if (!counts.violated.empty() || skipped_any)
+      drop_cycles(result, segment_vertices, std::vector<char>(static_cast<size_t>(n_cycles), 0));
   }
 
-  // A found cycle whose quads fold (scaled Jacobian <= 0) is left out and reported like one
-  // the layouter could not surface: its layout does not fit the face. Requested cycles
-  // keep their quads (the caller sees min_scaled_jacobian).
-  if (input.cycles.empty()) {
-    const QuadQuality quality = quad_quality(result.mesh);
+  // A cycle whose quads fold is never returned as if it were surfaced: a requested cycle is
+  // Unsolvable at its pointer; a found one is left out and reported like one the layouter
+  // could not surface (its layout does not fit the face). Folds: core/mesh/quad_quality.h.
+  {
+    std::vector<int> face_cycle(result.mesh.faces.size(), -1);
+    for (const Patch& p : result.patches)
+      std::fill_n(face_cycle.begin() + p.first_face, p.grid[0] * p.grid[1], p.cycle);
+    const std::vector<char> folded_face = folded_faces(result.mesh, face_cycle);
     std::vector<char> folded(static_cast<size_t>(n_cycles), 0);
-    for (const Patch& p : result.patches) {
-      for (int f = p.first_face; f < p.first_face + p.grid[0] * p.grid[1]; ++f) {
-        if (!(quality.face_min[static_cast<size_t>(f)] > 0)) folded[static_cast<size_t>(p.cycle)] = 1;
-      }
+    for (size_t f = 0; f < folded_face.size(); ++f)
+      if (folded_face[f] && face_cycle[f] >= 0) folded[static_cast<size_t>(face_cycle[f])] = 1;
+    for (int c = 0; c < n_cycles; ++c) {
+      if (!folded[static_cast<size_t>(c)]) continue;
+      const std::string why = "its quads fold (a scaled Jacobian <= 0, or quads facing opposite ways): the quad layout found does not fit this face";
+      if (!input.cycles.empty()) throw Unsolvable(cycle_where(c), "cycle " + std::to_string(c) + ": " + why);
+      segment_samples[static_cast<size_t>(c)].clear();
+      general[static_cast<size_t>(c)].reset();
+      unsurfaced[static_cast<size_t>(c)] = why;
     }
-    if (std::find(folded.begin(), folded.end(), 1) != folded.end()) {
-      PolyMesh& mesh = result.mesh;
-      PolyMesh kept;
-      std::vector<Patch> kept_patches;
-      for (Patch p : result.patches) {
-        if (folded[static_cast<size_t>(p.cycle)]) continue;
-        const int first = static_cast<int>(kept.faces.size());
-        for (int f = p.first_face; f < p.first_face + p.grid[0] * p.grid[1]; ++f) kept.faces.push_back(mesh.faces[static_cast<size_t>(f)]);
-        p.first_face = first;
-        kept_patches.push_back(p);
-      }
-      std::vector<int> remap(mesh.vertices.size(), -1);
-      for (const auto& f : kept.faces) {
-        for (int v : f) remap[static_cast<size_t>(v)] = 0;
-      }
-      for (size_t v = 0; v < mesh.vertices.size(); ++v) {
-        if (remap[v] == 0) {
-          remap[v] = static_cast<int>(kept.vertices.size());
-          kept.vertices.push_back(mesh.vertices[v]);
-        }
-      }
-      for (auto& f : kept.faces) {
-        for (int& v : f) v = remap[static_cast<size_t>(v)];
-      }
-      for (Patch& p : kept_patches) {
-        for (int& v : p.corners) v = remap[static_cast<size_t>(v)];
-      }
-      for (int c = 0; c < n_cycles; ++c) {
-        auto& sv = segment_vertices[static_cast<size_t>(c)];
-        if (folded[static_cast<size_t>(c)]) {
-          sv.clear();
-          segment_samples[static_cast<size_t>(c)].clear();
-          general[static_cast<size_t>(c)].reset();
-          unsurfaced[static_cast<size_t>(c)] = "its quads fold (scaled Jacobian <= 0): the quad layout found does not fit this face";
-        }
-        for (int& v : sv) v = v < 0 ? -1 : remap[static_cast<size_t>(v)];
-      }
-      mesh = std::move(kept);
-      result.patches = std::move(kept_patches);
-    }
+    if (std::find(folded.begin(), folded.end(), 1) != folded.end()) drop_cycles(result, segment_vertices, folded);
   }
 
   int irregular = 0;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -338,6 +339,33 @@ TEST(InteriorLoopsNetwork, FilledHoleWeldsWithItsFace) {
   EXPECT_EQ(check.t_junctions, 0);
   EXPECT_GT(q.min_scaled_jacobian, 0.5);
   EXPECT_EQ(q.cycles[2].patches, 1);
+}
+
+// A face whose layout folds is never returned as surfaced: a requested cycle is Unsolvable at
+// its pointer (today the circle hole folds; docs/design/quad_holes.md), and if a later layout
+// meshes it, no quad may fold.
+TEST(InteriorLoopsNetwork, FoldingFaceIsUnsolvableNotReturned) {
+  CurveNetwork net;
+  net.cycles.push_back(square_curves(net, "o", 0, 0, 3, 3));
+  Polyline3 circle;
+  for (int k = 0; k <= 96; ++k) {
+    const double t = 2 * std::numbers::pi * (k % 96) / 96;
+    circle.push_back(Vec3(1.5 + 0.7 * std::cos(t), 1.5 + 0.7 * std::sin(t), 0));
+  }
+  net.curves.push_back({"hole", circle});
+  net.cycles.push_back({{static_cast<int>(net.curves.size()) - 1, false}});
+  net.holes = {{0, 1}};
+  QuadrangulateOptions o;
+  o.edge_length = 0.1;
+  try {
+    const Quadrangulation q = quadrangulate(net, o, Deadline::never());
+    std::vector<int> group(q.mesh.faces.size(), 0);
+    const std::vector<char> folded = folded_faces(q.mesh, group);
+    EXPECT_EQ(std::count(folded.begin(), folded.end(), 1), 0);
+    EXPECT_TRUE(q.watertight);
+  } catch (const Unsolvable& e) {
+    EXPECT_EQ(e.where().front().pointer, "/cycles/0");
+  }
 }
 
 TEST(InteriorLoopsNetwork, BadHolesAreInvalidInputAtTheirPointer) {

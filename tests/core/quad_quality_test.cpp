@@ -39,5 +39,31 @@ TEST(QuadQuality, MeshMinimumAndDegenerate) {
   EXPECT_EQ(q.min, 0.0);
 }
 
+// Two unit quads sharing the edge (1,0)-(1,1); the second is either the flat continuation
+// or folded back over the first (its far side at x = 0.5), both with positive Jacobians.
+PolyMesh two_quads(double far_x) {
+  PolyMesh m;
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {far_x, 0, 0.01}, {far_x, 1, 0.01}};
+  m.faces = {{0, 1, 2, 3}, {1, 4, 5, 2}};
+  return m;
+}
+
+TEST(QuadQuality, FoldedNeighboursAreFoundEvenWithPositiveJacobians) {
+  const PolyMesh flat = two_quads(2);
+  EXPECT_EQ(folded_faces(flat, {0, 0}), (std::vector<char>{0, 0}));
+  const PolyMesh folded = two_quads(0.5);
+  EXPECT_GT(quad_quality(folded).min, 0.9);  // each quad alone looks fine
+  EXPECT_EQ(folded_faces(folded, {0, 0}), (std::vector<char>{1, 1}));
+  // Faces of different groups (two cycles meeting at a sharp crease) may face any way.
+  EXPECT_EQ(folded_faces(folded, {0, 1}), (std::vector<char>{0, 0}));
+}
+
+TEST(QuadQuality, NonPositiveJacobianIsAFold) {
+  PolyMesh m;
+  m.vertices = {{0, 0, 0}, {2, 0, 0}, {1, 0.3, 0}, {1, 2, 0}};  // the dart above
+  m.faces = {{0, 1, 2, 3}};
+  EXPECT_EQ(folded_faces(m, {7}), (std::vector<char>{1}));
+}
+
 }  // namespace
 }  // namespace sketchlift

@@ -43,6 +43,22 @@ TEST(QuadrangulateGeneral, LShapeIsThreeWeldedPatches) {
   EXPECT_EQ(q.mesh.faces.size(), 3u * 100u);  // three unit squares of 10 x 10 quads
 }
 
+// A polygon given by its corners alone (one closed curve of 7 points, as a script would
+// send it) gets the same layout as the densely sampled one: long edges are densified.
+TEST(QuadrangulateGeneral, CornersOnlyPolygonIsLaidOutLikeADenseOne) {
+  CurveNetwork n;
+  n.curves.push_back({"l", {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}, {0, 0, 0}}});
+  n.cycles.push_back({{0, false}});
+  QuadrangulateOptions o;
+  o.edge_length = 0.1;
+  const Quadrangulation q = quadrangulate(n, o, Deadline::never());
+  EXPECT_EQ(q.cycles[0].segments, 8);
+  EXPECT_EQ(q.cycles[0].patches, 3);
+  EXPECT_EQ(q.cycles[0].irregular_vertices, 0);
+  EXPECT_TRUE(check_mesh(q.mesh).watertight);
+  EXPECT_EQ(q.mesh.faces.size(), 3u * 100u);
+}
+
 TEST(QuadrangulateGeneral, TriangleNextToASquareShareTheirCurve) {
   CurveNetwork n;
   add_polygon(n, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, "s");
