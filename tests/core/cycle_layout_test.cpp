@@ -10,6 +10,7 @@
 
 #include "core/mesh/mesh_checks.h"
 #include "core/mesh/quad_quality.h"
+#include "cycle_mesh_checks.h"
 #include "quad_test_shapes.h"
 
 namespace sketchlift::quad {
@@ -17,18 +18,6 @@ namespace {
 
 using test::polygon2;
 using Surface = std::function<Vec3(double, double)>;
-
-double distance_to_loop(const Vec3& p, const Polyline3& loop) {
-  double best = 1e300;
-  for (size_t k = 0; k < loop.size(); ++k) {
-    const Vec3& a = loop[k];
-    const Vec3& b = loop[(k + 1) % loop.size()];
-    const Vec3 d = b - a;
-    const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (a + t * d - p).norm());
-  }
-  return best;
-}
 
 /// Distance from p to the surface f over the unit square (grid search + local refinement).
 double distance_to_surface(const Vec3& p, const Surface& f) {
@@ -69,27 +58,7 @@ CycleLayout check(const Polyline3& loop, const Expect& e, const Surface* surface
   double size = 0;
   for (const Vec3& p : loop) size = std::max(size, p.norm());
   const PolyMesh mesh = mesh_cycle_layout(l, chord_intervals(l, 0.05 * size));
-  const QuadQuality q = quad_quality(mesh);
-  EXPECT_GT(q.min, 0.0) << "inverted or degenerate quad";
-  const MeshCheck mc = check_mesh(mesh);
-  EXPECT_TRUE(mc.oriented_manifold);
-  EXPECT_EQ(mc.boundary_loops, 1);
-  EXPECT_EQ(mc.t_junctions, 0);
-  EXPECT_EQ(mc.coincident_vertices, 0);
-  // Boundary vertices lie on the input loop.
-  std::map<std::pair<int, int>, int> uses;
-  for (const auto& f : mesh.faces)
-    for (size_t k = 0; k < f.size(); ++k) {
-      const int a = f[k], b = f[(k + 1) % f.size()];
-      ++uses[{std::min(a, b), std::max(a, b)}];
-    }
-  int boundary = 0;
-  for (const auto& [edge, count] : uses)
-    if (count == 1) {
-      ++boundary;
-      EXPECT_LT(distance_to_loop(mesh.vertices[edge.first], loop), 1e-9 * size);
-    }
-  EXPECT_GT(boundary, 0);
+  test::expect_valid_cycle_mesh(mesh, loop, size);
   if (surface) {
     double worst = 0;
     for (const Vec3& v : mesh.vertices) worst = std::max(worst, distance_to_surface(v, *surface));

@@ -21,6 +21,7 @@
 #include "core/mesh/mesh_checks.h"
 #include "core/mesh/quad_quality.h"
 #include "core/quad/cycle_layout.h"
+#include "cycle_mesh_checks.h"
 #include "quad_test_shapes.h"
 
 namespace sketchlift::quad {
@@ -58,18 +59,6 @@ Polyline3 boundary_of(const Shape& s) {
     return out;
   }
   return test::mapped_polygon(s.domain, s.f, s.step);
-}
-
-double distance_to_loop(const Vec3& p, const Polyline3& loop) {
-  double best = 1e300;
-  for (size_t k = 0; k < loop.size(); ++k) {
-    const Vec3& a = loop[k];
-    const Vec3& b = loop[(k + 1) % loop.size()];
-    const Vec3 d = b - a;
-    const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (a + t * d - p).norm());
-  }
-  return best;
 }
 
 /// Distance from p to f over the bounding box of `domain` (grid, then pattern search). The
@@ -163,32 +152,9 @@ CycleLayout check(const Shape& s, const Expect& e) {
   // Dense mesh: ~40 quads across the shape's diameter.
   const double size = l.boundary.diameter();
   const PolyMesh mesh = mesh_cycle_layout(l, chord_intervals(l, size / 40));
-  const QuadQuality q = quad_quality(mesh);
-  EXPECT_GT(q.min, 0.0) << "inverted or degenerate quad";
-  const MeshCheck mc = check_mesh(mesh);
-  EXPECT_TRUE(mc.oriented_manifold);
-  EXPECT_EQ(mc.boundary_loops, 1);
-  EXPECT_EQ(mc.t_junctions, 0);
-
-  // Boundary interpolated: every mesh boundary vertex lies on the input loop, every segment
-  // break (corner) is a mesh vertex, and the mesh boundary runs all the way round.
-  std::map<std::pair<int, int>, int> uses;
-  for (const auto& f : mesh.faces)
-    for (size_t k = 0; k < f.size(); ++k) {
-      const int a = f[k], b = f[(k + 1) % f.size()];
-      ++uses[{std::min(a, b), std::max(a, b)}];
-    }
-  std::set<int> on_boundary;
-  double boundary_length = 0;
-  for (const auto& [edge, count] : uses)
-    if (count == 1) {
-      on_boundary.insert(edge.first);
-      on_boundary.insert(edge.second);
-      boundary_length += (mesh.vertices[edge.first] - mesh.vertices[edge.second]).norm();
-    }
-  double off = 0;
-  for (int v : on_boundary) off = std::max(off, distance_to_loop(mesh.vertices[v], loop));
-  EXPECT_LT(off, 1e-9 * size);
+  const test::CycleMeshBoundary boundary = test::expect_valid_cycle_mesh(mesh, loop, size);
+  const std::set<int>& on_boundary = boundary.vertices;
+  const double boundary_length = boundary.length;
   for (double b : l.segmentation.breaks) {
     const Vec3 c = l.boundary.at(b);
     double nearest = 1e300;
@@ -201,7 +167,7 @@ CycleLayout check(const Shape& s, const Expect& e) {
   for (const Vec3& v : mesh.vertices) worst = std::max(worst, distance_to_surface(v, s.f, s.domain));
   if (e.bound >= 0) EXPECT_LT(worst, e.bound) << "mesh leaves the known surface";
   std::printf("[ shape    ] %s | min SJ %.3f | max distance %.2e | diameter %.2f\n", what.c_str(),
-              q.min, worst, size);
+              boundary.min_scaled_jacobian, worst, size);
   return l;
 }
 
