@@ -4,7 +4,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <numeric>
 
@@ -20,24 +19,6 @@ double angle_deg(const Vec3& a, const Vec3& b) {
 double turn_at(const ClosedCurve& c, double s, double w) {
   const Vec3 p = c.at(s);
   return angle_deg(p - c.at(s - w), c.at(s + w) - p);
-}
-
-/// Largest distance of the loop between s0 and s1 (unwrapped, s1 > s0) from its chord, in
-/// the plane with normal `normal`, over the chord's length (infinite for a closed piece).
-double chord_deviation(const ClosedCurve& c, const Vec3& normal, double s0, double s1) {
-  auto flat = [&](const Vec3& p) -> Vec3 { return p - p.dot(normal) * normal; };
-  const Vec3 a = flat(c.at(s0)), b = flat(c.at(s1));
-  const Vec3 d = b - a;
-  const double chord = d.norm();
-  if (!(chord > 1e-12 * (s1 - s0))) return std::numeric_limits<double>::infinity();
-  std::vector<double> params = c.piece_params(s0, s1);
-  for (int k = 1; k < 16; ++k) params.push_back(s0 + (s1 - s0) * k / 16.0);
-  double worst = 0;
-  for (double s : params) {
-    const Vec3 p = flat(c.at(s)) - a;
-    worst = std::max(worst, (p - d * (p.dot(d) / (chord * chord))).norm());
-  }
-  return worst / chord;
 }
 
 struct Candidate {
@@ -86,7 +67,7 @@ PolychordMerge merge_smooth_polychords(const ClosedCurve& curve, const Segmentat
     auto near_linear = [&](int k) {  // segments k and k+1 together
       const double s0 = cur.start(k);
       const double s1 = s0 + cur.length_of(k, len) + cur.length_of((k + 1) % n, len);
-      return chord_deviation(curve, normal, s0, s1) <= options.max_chord_deviation;
+      return chord_deviation(curve, normal, s0, s1).ratio <= options.max_chord_deviation;
     };
     Candidate best;
     for (int i = 0; i < n; ++i) {

@@ -14,14 +14,9 @@ double distance_to_line(const Vec3& p, const Vec3& a, const Vec3& b) {
   return (p - a - d * ((p - a).dot(d) / len2)).norm();
 }
 
-/// Arc position (unwrapped, in (s0, s1)) of the input point of the piece farthest from the
-/// chord s0-s1, or from the start when the chord is degenerate; its deviation ratio too.
-struct Farthest {
-  double at = 0;
-  double ratio = 0;
-};
+}  // namespace
 
-Farthest farthest_from_chord(const ClosedCurve& c, const Vec3& normal, double s0, double s1) {
+ChordDeviation chord_deviation(const ClosedCurve& c, const Vec3& normal, double s0, double s1) {
   // Measured in the loop's best-fit plane: bending that follows the surface out of that
   // plane (the sides of a cylinder piece) does not blur bridge directions.
   auto flat = [&](const Vec3& p) -> Vec3 { return p - p.dot(normal) * normal; };
@@ -30,7 +25,7 @@ Farthest farthest_from_chord(const ClosedCurve& c, const Vec3& normal, double s0
   std::vector<double> params = c.piece_params(s0, s1);
   // Also look between sparse input points.
   for (int k = 1; k < 16; ++k) params.push_back(s0 + (s1 - s0) * k / 16.0);
-  Farthest best;
+  ChordDeviation best;
   double best_d = -1;
   for (double s : params) {
     if (s <= s0 || s >= s1) continue;
@@ -41,8 +36,6 @@ Farthest farthest_from_chord(const ClosedCurve& c, const Vec3& normal, double s0
   best.ratio = chord > 1e-12 * (s1 - s0) ? best_d / chord : 1e300;
   return best;
 }
-
-}  // namespace
 
 double Segmentation::end(int k, double length) const {
   const size_t n = breaks.size();
@@ -87,11 +80,11 @@ Segmentation initial_segmentation(const ClosedCurve& curve, const std::vector<in
   const Vec3 normal = curve.area_normal();
   for (int guard = 0; guard < 64; ++guard) {
     int worst = -1;
-    Farthest worst_f;
+    ChordDeviation worst_f;
     for (int k = 0; k < seg.size(); ++k) {
       const double s0 = seg.start(k), s1 = seg.end(k, len);
       if (s1 - s0 < 2 * min_len) continue;
-      Farthest f = farthest_from_chord(curve, normal, s0, s1);
+      ChordDeviation f = chord_deviation(curve, normal, s0, s1);
       f.at = std::clamp(f.at, s0 + min_len, s1 - min_len);
       if (f.ratio > options.max_chord_deviation && (worst < 0 || f.ratio > worst_f.ratio)) {
         worst = k;

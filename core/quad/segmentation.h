@@ -42,6 +42,17 @@ struct SegmentationOptions {
 Segmentation initial_segmentation(const ClosedCurve& curve, const std::vector<int>& joins,
                                   const SegmentationOptions& options = {});
 
+/// How far the loop piece between arc positions s0 < s1 (unwrapped) is from straight: its
+/// largest distance from the chord s0-s1, measured in the plane with normal `normal`, over
+/// the chord's length (`ratio`, 1e300 for a degenerate chord), and the arc position in
+/// (s0, s1) where it is reached (`at`). Input points and 15 even steps are tested. The
+/// near-linear test of SegmentationOptions::max_chord_deviation.
+struct ChordDeviation {
+  double at = 0;
+  double ratio = 0;
+};
+ChordDeviation chord_deviation(const ClosedCurve& curve, const Vec3& normal, double s0, double s1);
+
 /// The segmentation with segment k cut at arc length `at` (strictly inside it); the two
 /// halves inherit k's lock flag. Segment indices after k shift by one.
 Segmentation split_segment(const Segmentation& s, int k, double at, double length);
