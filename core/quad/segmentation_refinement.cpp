@@ -154,6 +154,10 @@ Refinement refine_segmentation(const ClosedCurve& curve, const Segmentation& ini
       best = cur;
       best_cost = cur.average;
       best_worst = cur.worst;
+      // Every pair already dominant: no poorly paired segment is left for refinement to
+      // improve (thesis 3.2.1: refine "as necessary to reduce the matching cost of poorly
+      // paired segments"); a further drop could only come from shorter, closer segments.
+      if (options.stop_when_all_dominant && cur.worst < options.cost.dominant_cost) break;
     }
     if (cur.size() >= options.max_segments) break;
 

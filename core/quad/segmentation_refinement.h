@@ -38,6 +38,11 @@ struct RefinementOptions {
   /// region, meet the boundary; a corner is concave when its interior angle exceeds
   /// pi + this (radians; 0.35 = 20 deg). Ours: docs/design/quad_matching.md.
   double reflex_margin = 0.35;
+  /// Stop at an even, connected segmentation whose every matched cost is below
+  /// cost.dominant_cost: all pairs are dominant, none is poor. Without it a regular planar
+  /// hexagon (opposite sides, c = 0.087) is halved into 6 patches round a valence-6 vertex
+  /// only because halves are closer together (the distance term). Ours, after thesis 3.2.1.
+  bool stop_when_all_dominant = true;
 };
 
 /// A segmentation with its bridge directions, costs and stable matching.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "quad_test_shapes.h"
@@ -61,6 +62,23 @@ TEST(SegmentationRefinement, RectangularHexagonKeepsItsRegularSixSegments) {
   const Refinement r = refine(test::polygon2({{0, 0}, {3, 0}, {3.4, 0.5}, {3, 1}, {0, 1}, {-0.4, 0.5}}));
   ASSERT_EQ(r.result.size(), 6);
   EXPECT_EQ(pairs(r.result.partner), (std::set<std::pair<int, int>>{{0, 3}, {1, 5}, {2, 4}}));
+}
+
+TEST(SegmentationRefinement, RegularHexagonStopsWhenEveryPairIsDominant) {
+  // Opposite sides pair at c = 0.1 x 0.866 (straight bridges, equal sides: only the distance
+  // term), below dom = 0.15: refinement stops at 6. Without the rule the thesis' drop test
+  // accepts the halves (c = 0.0625, cost ratio 1.9 > 1.25): 12 segments round one vertex.
+  const ClosedCurve c = make_closed_curve(test::regular_polygon(6));
+  const Segmentation initial = initial_segmentation(c, {});
+  const Refinement r = refine_segmentation(c, initial, {}, Deadline::never());
+  ASSERT_EQ(r.result.size(), 6);
+  EXPECT_EQ(pairs(r.result.partner), (std::set<std::pair<int, int>>{{0, 3}, {1, 4}, {2, 5}}));
+  EXPECT_NEAR(r.result.worst, 0.1 * std::sqrt(3) / 2, 1e-3);
+  RefinementOptions thesis_only;
+  thesis_only.stop_when_all_dominant = false;
+  const Refinement halved = refine_segmentation(c, initial, thesis_only, Deadline::never());
+  EXPECT_EQ(halved.result.size(), 12);
+  EXPECT_NEAR(halved.result.worst, 0.0625, 2e-3);
 }
 
 TEST(SegmentationRefinement, EvenCountAlwaysFullyMatched) {
