@@ -1,6 +1,8 @@
-// core/quad/interior_vertices.cpp — eq. 3.1 and Coons u-isolines (thesis 3.2.2).
+// core/quad/interior_vertices.cpp — eq. 3.1, Coons u-isolines (thesis 3.2.2) and the
+// boundary's quadric (docs/design/quad_interior_geometry.md).
 #include "core/quad/interior_vertices.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
@@ -37,7 +39,86 @@ void append(Polyline3& to, const Polyline3& piece) {
     if (!(k == 0 && !to.empty())) to.push_back(piece[k]);
 }
 
+using Monomials = Eigen::Matrix<double, 10, 1>;
+
+Monomials monomials(const Vec3& y) {
+  Monomials m;
+  m << y.x() * y.x(), y.y() * y.y(), y.z() * y.z(), y.x() * y.y(), y.x() * y.z(), y.y() * y.z(), y.x(), y.y(),
+      y.z(), 1.0;
+  return m;
+}
+
+double q_value(const Monomials& q, const Vec3& y) { return q.dot(monomials(y)); }
+
+Vec3 q_gradient(const Monomials& q, const Vec3& y) {
+  return Vec3(2 * q[0] * y.x() + q[3] * y.y() + q[4] * y.z() + q[6],
+              2 * q[1] * y.y() + q[3] * y.x() + q[5] * y.z() + q[7],
+              2 * q[2] * y.z() + q[4] * y.x() + q[5] * y.y() + q[8]);
+}
+
+/// Largest first-order distance |Q| / |grad Q| of the samples `ys` from Q = 0.
+double max_residual(const Monomials& q, const std::vector<Vec3>& ys) {
+  double worst = 0;
+  for (const Vec3& y : ys) {
+    const double g = q_gradient(q, y).norm();
+    const double v = std::abs(q_value(q, y));
+    worst = std::max(worst, g > 0 ? v / g : (v > 0 ? 1e300 : 0.0));
+  }
+  return worst;
+}
+
 }  // namespace
+
+double BoundaryQuadric::value(const Vec3& x) const { return q_value(q, (x - centre) / radius); }
+
+Vec3 BoundaryQuadric::gradient(const Vec3& x) const { return q_gradient(q, (x - centre) / radius); }
+
+BoundaryQuadric boundary_quadric(const std::vector<Polyline3>& curves, const InteriorVertexOptions& options) {
+  BoundaryQuadric out;
+  std::vector<Vec3> ys;
+  for (const auto& c : curves) ys.insert(ys.end(), c.begin(), c.end());
+  if (ys.size() < 10) return out;
+  for (const Vec3& p : ys) out.centre += p;
+  out.centre /= static_cast<double>(ys.size());
+  double r = 0;
+  for (const Vec3& p : ys) r = std::max(r, (p - out.centre).norm());
+  if (!(r > 0)) return out;
+  out.radius = r;
+  for (Vec3& y : ys) y = (y - out.centre) / r;
+  // Monomial matrix, reduced by QR to its 10 x 10 triangle (same singular vectors, without
+  // squaring the condition number as the normal equations would).
+  Eigen::MatrixXd D(static_cast<Eigen::Index>(ys.size()), 10);
+  for (size_t k = 0; k < ys.size(); ++k) D.row(static_cast<Eigen::Index>(k)) = monomials(ys[k]).transpose();
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(D);
+  const Eigen::Matrix<double, 10, 10> R = qr.matrixQR().topRows(10).triangularView<Eigen::Upper>();
+  const Eigen::JacobiSVD<Eigen::Matrix<double, 10, 10>> svd(R, Eigen::ComputeFullV);
+  out.q = svd.matrixV().col(9);
+  out.residual = max_residual(out.q, ys);
+  out.runner_up = max_residual(svd.matrixV().col(8), ys);
+  // Quadrics q + e q8 still fit within the residual for |e| up to about residual / runner_up:
+  // that is how far (in radii) the data leaves the surface open. 1e-12: the rounding floor.
+  out.found = out.residual <= options.quadric_tolerance &&
+              std::max(out.residual, 1e-12) <= options.quadric_uncertainty * out.runner_up;
+  return out;
+}
+
+std::optional<Vec3> project_to_quadric(const BoundaryQuadric& quadric, const Vec3& p, double max_move) {
+  const Vec3 y0 = (p - quadric.centre) / quadric.radius;
+  Vec3 y = y0;
+  for (int it = 0; it < 40; ++it) {
+    const Vec3 g = q_gradient(quadric.q, y);
+    const double gg = g.squaredNorm();
+    if (!(gg > 0)) return std::nullopt;
+    const double v = q_value(quadric.q, y);
+    if (std::abs(v) <= 1e-14 * std::sqrt(gg)) {
+      if ((y - y0).norm() > max_move) return std::nullopt;
+      return quadric.centre + quadric.radius * y;
+    }
+    y -= (v / gg) * g;
+    if ((y - y0).norm() > 2 * max_move) return std::nullopt;
+  }
+  return std::nullopt;
+}
 
 Vec3 polyline_at(const Polyline3& line, double t) { return at_arc(line, cumulative(line), t); }
 
@@ -176,6 +257,48 @@ std::vector<Polyline3> interior_edge_curves(const PolychordLayout& layout,
       for (int s = 0; s < samples; ++s) p[s] = out[e][0] + (out[e][1] - out[e][0]) * (double(s) / (samples - 1));
       out[e] = std::move(p);
     }
+  return out;
+}
+
+InteriorGeometry interior_geometry(const PolychordLayout& layout, const std::vector<Vec3>& vertices,
+                                   const std::vector<Polyline3>& segment_curves,
+                                   const InteriorVertexOptions& options, int samples) {
+  InteriorGeometry out;
+  auto thesis = [&]() {
+    out.vertices = vertices;
+    out.curves = interior_edge_curves(layout, vertices, segment_curves, samples);
+    out.on_quadric = false;
+    return out;
+  };
+  const bool has_interior = std::any_of(layout.edges.begin(), layout.edges.end(),
+                                        [](const PolychordLayout::Edge& e) { return e.segment < 0; });
+  if (!options.follow_boundary_quadric || !has_interior) return thesis();
+  const BoundaryQuadric quadric = boundary_quadric(segment_curves, options);
+  if (!quadric.found) return thesis();
+  std::vector<Vec3> x = vertices;
+  for (int v = layout.segments; v < layout.vertices; ++v) {
+    const auto p = project_to_quadric(quadric, x[static_cast<size_t>(v)], options.quadric_max_move);
+    if (!p) return thesis();
+    x[static_cast<size_t>(v)] = *p;
+  }
+  std::vector<Polyline3> curves = interior_edge_curves(layout, x, segment_curves, samples);
+  for (size_t e = 0; e < layout.edges.size(); ++e) {
+    const auto& ed = layout.edges[e];
+    if (ed.segment >= 0) continue;
+    Polyline3& c = curves[e];
+    for (size_t k = 1; k + 1 < c.size(); ++k) {
+      const auto p = project_to_quadric(quadric, c[k], options.quadric_max_move);
+      if (!p) return thesis();
+      c[k] = *p;
+    }
+    c.front() = x[static_cast<size_t>(ed.from)];
+    c.back() = x[static_cast<size_t>(ed.to)];
+  }
+  if (!layout.quads.empty() && layout_quality(layout, vertices).min > 0 && !(layout_quality(layout, x).min > 0))
+    return thesis();
+  out.vertices = std::move(x);
+  out.curves = std::move(curves);
+  out.on_quadric = true;
   return out;
 }
 

@@ -276,11 +276,11 @@ TEST(QuadKnownSurfaces, PlanarHexagonIsThreePatchesAroundOneVertex) {
 }
 
 TEST(QuadKnownSurfaces, HexagonOnASphereStaysNearTheSphere) {
-  // Expected as the four-sided sphere piece (0.04): measured 0.14, the cap's full sagitta.
-  GTEST_SKIP() << "open: eq. 3.1 places the centre vertex by parallelogram completion of "
-                  "boundary points and the interior curves use straight-line rails, so a "
-                  "doubly curved multi-patch interior sits on the chord plane "
-                  "(core/quad/interior_vertices, not the matching)";
+  // The boundary lies on the sphere only, so the centre vertex and the three interior
+  // curves are put on it (interior_geometry); what is left is each kite's Coons error with
+  // on-sphere sides. The four-sided piece's (measured 0.031) scaled by the squared patch
+  // size (kite 0.54 rad, the square's half-diagonal 0.85 rad): 0.0125. Eq. 3.1 alone: 0.14.
+  check({"sphere hexagon", sphere, regular(6), 0.01}, {6, 3, 1, {}, 0.015});
 }
 
 TEST(QuadKnownSurfaces, ElongatedHexagonOnACylinderIsTwoRegularPatches) {
@@ -295,10 +295,14 @@ TEST(QuadKnownSurfaces, ElongatedHexagonOnACylinderIsTwoRegularPatches) {
 }
 
 TEST(QuadKnownSurfaces, ElongatedHexagonOnACylinderStaysNearTheCylinder) {
-  // Expected as the four-sided cylinder piece (2e-3): measured 0.157.
-  GTEST_SKIP() << "open: the interior curve between the chevron tips is a Coons u-isoline "
-                  "on straight-line rails, so it cuts the 115 deg arc "
-                  "(core/quad/interior_vertices, not the matching)";
+  // The curve between the chevron tips is put on the cylinder the boundary lies on. Each
+  // patch's Coons then blends the long side (arc of +-0.8 rad) with the tip-to-tip arc
+  // (+-1 rad) at equal arc fractions: chords across up to 0.2 rad, sagitta 0.2^2 / 8 =
+  // 5e-3 (the four-sided piece, a rectangle, has no such mismatch: 2e-3). Any 4-sided
+  // Coons of this hexagon, whatever its rails, puts that curve 0.157 inside.
+  const Shape s{"cylinder hexagon", cylinder,
+                {{0.1, 0.3}, {0.9, 0.3}, {1.0, 0.5}, {0.9, 0.7}, {0.1, 0.7}, {0.0, 0.5}}, 0.01};
+  check(s, {6, 2, 0, {}, 5e-3});
 }
 
 TEST(QuadKnownSurfaces, BentStripOnABicubicIsAChainOfThreePatches) {
