@@ -5,12 +5,14 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include "core/errors.h"
 #include "core/mesh/mesh_checks.h"
 #include "core/mesh/quad_quality.h"
 #include "core/quad/closed_curve.h"
+#include "core/quad/corners.h"
 
 namespace sketchlift::quad {
 namespace {
@@ -83,6 +85,36 @@ LoopShapes loop_shapes(const Polyline3& loop, const std::vector<int>& joins, boo
   }
   s.sample_segment = sample_segments(s.curve, s.seg, loop.size());
   return s;
+}
+
+/// 2D coordinates in the plane across `normal`.
+struct PlaneFrame {
+  Vec3 u, v;
+  explicit PlaneFrame(const Vec3& normal) {
+    const Vec3 n = normal.normalized();
+    u = n.unitOrthogonal();
+    v = n.cross(u);
+  }
+  Vec2 operator()(const Vec3& x) const { return {x.dot(u), x.dot(v)}; }
+};
+
+/// Even-odd point in polygon (2D).
+bool inside(const Vec2& p, const std::vector<Vec2>& poly) {
+  bool in = false;
+  for (size_t k = 0, j = poly.size() - 1; k < poly.size(); j = k++) {
+    const Vec2& a = poly[k];
+    const Vec2& b = poly[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in;
+}
+
+std::vector<Vec2> flat_polygon(const Polyline3& p, const PlaneFrame& flat) {
+  std::vector<Vec2> out;
+  for (const Vec3& x : p) out.push_back(flat(x));
+  return out;
 }
 
 struct BridgeEnds { size_t p = 0, q = 0; double d2 = 0; };
@@ -189,6 +221,16 @@ std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> hole_awa
     }
     std::vector<const Polyline3*> loops;
     for (const Polyline3& h : holes) loops.push_back(&h);
+    // Two segments of one hole facing each other across it meet no edge: their line runs
+    // inside the hole. Its middle point tells.
+    const PlaneFrame flat(normal);
+    std::vector<std::vector<Vec2>> flat_holes;
+    for (const Polyline3& h : holes) flat_holes.push_back(flat_polygon(h, flat));
+    auto inside_a_hole = [&](const Vec3& x) {
+      for (const auto& h : flat_holes)
+        if (inside(flat(x), h)) return true;
+      return false;
+    };
     auto middle = [&](int k) {
       const Polyline3& p = shapes[static_cast<size_t>(k)].samples;
       return p[p.size() / 2];
@@ -196,7 +238,8 @@ std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> hole_awa
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) {
         if (pinned[static_cast<size_t>(i)] || pinned[static_cast<size_t>(j)]) continue;
-        if (bridge_crosses(middle(i), middle(j), loops, normal)) cost(i, j) = cost(j, i) = kThroughHole + cost(i, j);
+        if (bridge_crosses(middle(i), middle(j), loops, normal) || inside_a_hole(0.5 * (middle(i) + middle(j))))
+          cost(i, j) = cost(j, i) = kThroughHole + cost(i, j);
       }
     for (const auto& [a, b] : twins) {
       for (int k = 0; k < n; ++k) {
@@ -206,6 +249,104 @@ std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> hole_awa
       cost(a, b) = cost(b, a) = 0;
     }
   };
+}
+
+/// Thesis 3.4 leaves the segmentation of the single cycle to 3.2.1, which gives a loop
+/// without corners arbitrary breaks (curvature maximum, half-way round). For a hole that is
+/// not where its breaks belong: the face round it is a ring of patches, each joining an outer
+/// segment to the hole piece facing it, so the hole's breaks must be the images of the outer
+/// loop's corners. Each corner of `outer` is carried to the hole sample at the same polar
+/// angle about the hole's area centroid (rays from the centre of a star-shaped hole meet
+/// neither each other nor the hole again). Returned: the pieces of `loop` (a bridged cycle,
+/// sample ranges walked forward) between those images and the bridge ends, each to be one
+/// locked segment. Holes with corners keep their own; an outer loop with fewer than 3
+/// corners has none to give (an annulus keeps thesis 3.2.1's breaks). Deterministic.
+std::vector<std::array<int, 2>> radial_hole_segments(const Polyline3& loop, const Polyline3& outer,
+                                                     const std::vector<Polyline3>& holes,
+                                                     const CornerOptions& corners, double tol) {
+  std::vector<std::array<int, 2>> out;
+  // The outer loop's breaks of thesis 3.2.1 (its corners, near-linear pieces), each on its
+  // nearest sample.
+  std::vector<int> oc;
+  {
+    const ClosedCurve oc_curve = make_closed_curve(outer);
+    SegmentationOptions so;
+    so.corners = corners;
+    for (double b : initial_segmentation(oc_curve, {}, so).breaks) {
+      const Vec3 x = oc_curve.at(b);
+      size_t best = 0;
+      for (size_t k = 1; k < outer.size(); ++k)
+        if ((outer[k] - x).squaredNorm() < (outer[best] - x).squaredNorm()) best = k;
+      oc.push_back(static_cast<int>(best));
+    }
+  }
+  if (oc.size() < 3) return out;
+  const PlaneFrame flat(vector_area(outer));
+  const int n = static_cast<int>(loop.size());
+  for (const Polyline3& hole : holes) {
+    if (!find_corners(hole, {}, corners).samples.empty()) continue;
+    const std::vector<Vec2> h = flat_polygon(hole, flat);
+    // Area centroid of the hole.
+    double a = 0;
+    Vec2 c = Vec2::Zero();
+    for (size_t k = 0; k < h.size(); ++k) {
+      const Vec2& p = h[k];
+      const Vec2& q = h[(k + 1) % h.size()];
+      const double w = p.x() * q.y() - q.x() * p.y();
+      a += w;
+      c += w * (p + q);
+    }
+    if (!(std::abs(a) > 0)) continue;
+    c /= 3 * a;
+    std::vector<Vec3> images;
+    for (int k : oc) {
+      const Vec2 d = flat(outer[static_cast<size_t>(k)]) - c;
+      const double want = std::atan2(d.y(), d.x());
+      size_t best = 0;
+      double err = std::numeric_limits<double>::infinity();
+      for (size_t q = 0; q < h.size(); ++q) {
+        const Vec2 e = h[q] - c;
+        double diff = std::abs(std::atan2(e.y(), e.x()) - want);
+        diff = std::min(diff, 2 * std::numbers::pi - diff);
+        if (diff < err - 1e-12) { err = diff; best = q; }
+      }
+      images.push_back(hole[best]);
+    }
+    auto matches = [&](const Vec3& x, const Polyline3& pts) {
+      for (const Vec3& p : pts)
+        if ((p - x).norm() <= tol) return true;
+      return false;
+    };
+    Polyline3 corner_points;
+    for (int k : oc) corner_points.push_back(outer[static_cast<size_t>(k)]);
+    for (int pass = 0; pass < 2; ++pass) {
+    const Polyline3& on = pass == 0 ? hole : outer;
+    const Polyline3& cut_at = pass == 0 ? images : corner_points;
+    std::vector<char> on_hole(static_cast<size_t>(n)), image(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) {
+      on_hole[static_cast<size_t>(k)] = matches(loop[static_cast<size_t>(k)], on);
+      image[static_cast<size_t>(k)] = matches(loop[static_cast<size_t>(k)], cut_at);
+    }
+    int start = 0;
+    while (start < n && on_hole[static_cast<size_t>(start)]) ++start;
+    if (start == n) continue;
+    // Every maximal run of hole samples (it ends at bridge ends) cut at the images; an image
+    // within two samples of a cut already made is dropped (no sliver segments).
+    for (int s = 0; s < n; ++s) {
+      const int k0 = (start + s) % n;
+      if (on_hole[static_cast<size_t>(k0)] || !on_hole[static_cast<size_t>((k0 + 1) % n)]) continue;
+      std::vector<int> run;
+      for (int k = (k0 + 1) % n; on_hole[static_cast<size_t>(k)] && static_cast<int>(run.size()) < n; k = (k + 1) % n)
+        run.push_back(k);
+      std::vector<size_t> cuts = {0};
+      for (size_t r = 1; r + 1 < run.size(); ++r)
+        if (image[static_cast<size_t>(run[r])] && r >= cuts.back() + 3 && r + 3 < run.size()) cuts.push_back(r);
+      cuts.push_back(run.size() - 1);
+      for (size_t k = 0; k + 1 < cuts.size(); ++k) out.push_back({run[cuts[k]], run[cuts[k + 1]]});
+    }
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -260,7 +401,16 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
     for (int i = 0; i < na; ++i)
       if (!excluded[static_cast<size_t>(i)])
         for (int j = 0; j < nb; ++j) candidates.push_back({i, j});
+    // The outer loop's segments come first: a hole bridged to the outer loop gets a ring of
+    // its own (the two sides of a bridge are one poly-chord round everything behind it), a
+    // hole bridged to an earlier hole would make that hole's ring run round both. Segments
+    // of earlier holes are used only when no bridge to the outer loop crosses no loop.
+    std::vector<char> on_outer(static_cast<size_t>(na), 1);
+    for (size_t k = 0; k < out.loop.size(); ++k)
+      if (a.sample_segment[k] >= 0 && out.origin[k][0] != 0) on_outer[static_cast<size_t>(a.sample_segment[k])] = 0;
     std::stable_sort(candidates.begin(), candidates.end(), [&](const auto& x, const auto& y) {
+      if (on_outer[static_cast<size_t>(x[0])] != on_outer[static_cast<size_t>(y[0])])
+        return on_outer[static_cast<size_t>(x[0])] > on_outer[static_cast<size_t>(y[0])];
       return cost(x[0], na + x[1]) < cost(y[0], na + y[1]) - 1e-12;
     });
     std::vector<const Polyline3*> obstacles = {&out.loop, &hole};
@@ -338,6 +488,9 @@ HoledMesh quadrangulate_with_holes(const Polyline3& outer, const std::vector<Pol
   CycleLayoutOptions lo;
   lo.segmentation = outer_scaled(options.segmentation, loop_length(outer), loop_length(out.bridged.loop));
   lo.locked_segments = out.bridged.bridge_sides;
+  for (const auto& r : radial_hole_segments(out.bridged.loop, outer, holes, options.segmentation.corners,
+                                            1e-9 * diagonal(outer)))
+    lo.locked_segments.push_back(r);
   lo.refinement.adjust_costs =
       hole_aware_costs(out.bridged.bridges, holes, vector_area(outer), 1e-9 * diagonal(outer));
   out.layout = cycle_layout(out.bridged.loop, out.bridged.joins, lo, deadline);
@@ -383,30 +536,6 @@ HoledMesh quadrangulate_with_holes(const Polyline3& outer, const std::vector<Pol
 
 namespace {
 
-/// 2D coordinates in the plane across `normal`.
-struct PlaneFrame {
-  Vec3 u, v;
-  explicit PlaneFrame(const Vec3& normal) {
-    const Vec3 n = normal.normalized();
-    u = n.unitOrthogonal();
-    v = n.cross(u);
-  }
-  Vec2 operator()(const Vec3& x) const { return {x.dot(u), x.dot(v)}; }
-};
-
-/// Even-odd point in polygon (2D).
-bool inside(const Vec2& p, const std::vector<Vec2>& poly) {
-  bool in = false;
-  for (size_t k = 0, j = poly.size() - 1; k < poly.size(); j = k++) {
-    const Vec2& a = poly[k];
-    const Vec2& b = poly[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
-      in = !in;
-  }
-  return in;
-}
-
 Vec3 ref_start(const CurveNetwork& net, const CurveRef& r) {
   const Polyline3& p = net.curves[static_cast<size_t>(r.curve)].points;
   return r.reversed ? p.back() : p.front();
@@ -436,6 +565,7 @@ BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vect
   out.bridges.resize(static_cast<size_t>(n));
   out.hole_points.resize(static_cast<size_t>(n));
   out.outer_length.assign(static_cast<size_t>(n), 0);
+  out.outer_points.resize(static_cast<size_t>(n));
   if (network.holes.empty()) return out;  // `network` left empty: nothing to rewrite
   out.network = network;
   std::vector<std::vector<int>> holes_of(static_cast<size_t>(n));
@@ -530,6 +660,7 @@ BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vect
     out.bridges[static_cast<size_t>(o)] = bl.bridges;
     out.hole_points[static_cast<size_t>(o)] = hole_loops;
     out.outer_length[static_cast<size_t>(o)] = boundary[static_cast<size_t>(o)].length;
+    out.outer_points[static_cast<size_t>(o)] = boundary[static_cast<size_t>(o)].points;
     faces.push_back({o, std::move(bl)});
   }
 
@@ -612,6 +743,9 @@ void add_hole_layout_options(const BridgedNetwork& bridged, int cycle, const Cyc
     if (bridged.is_bridge[static_cast<size_t>(refs[static_cast<size_t>(s)].curve)])
       options.locked_segments.push_back(
           {boundary.step_start[static_cast<size_t>(s)], boundary.step_start[static_cast<size_t>((s + 1) % steps)]});
+  for (const auto& r : radial_hole_segments(boundary.points, bridged.outer_points[c], bridged.hole_points[c],
+                                            options.segmentation.corners, 1e-9 * diagonal(boundary.points)))
+    options.locked_segments.push_back(r);
   options.segmentation = outer_scaled(options.segmentation, bridged.outer_length[c], boundary.length);
   options.refinement.adjust_costs = hole_aware_costs(bridged.bridges[c], bridged.hole_points[c],
                                                      vector_area(boundary.points), 1e-9 * diagonal(boundary.points));

@@ -77,10 +77,12 @@ struct BridgedNetwork {
   std::vector<char> has_holes;  ///< per cycle: replaced by its bridged cycle
   std::vector<char> is_bridge;  ///< per curve of `network`: a bridge
   /// Per cycle with holes: its bridges (outer-side end, hole-side end), its holes' samples
-  /// and its outer loop's length (for the corner window).
+  /// and its outer loop's length (for the corner window) and samples (whose corners a hole
+  /// without corners takes, radial_hole_segments in interior_loops.cpp).
   std::vector<std::vector<std::array<Vec3, 2>>> bridges;
   std::vector<std::vector<Polyline3>> hole_points;
   std::vector<double> outer_length;
+  std::vector<Polyline3> outer_points;  ///< per cycle with holes: its outer loop's samples
 };
 
 /// Thesis 3.4 inside a network: validates `network.holes` (InvalidInput at "/holes/<k>/0"

@@ -185,6 +185,34 @@ double distance_to_polyline(const Vec3& x, const Polyline3& p) {
   return best;
 }
 
+/// The layout a designer draws for each face, from its shape (docs/design/quad_holes.md):
+/// one hole makes the face an annulus, laid out as a ring of patches, each joining an outer
+/// segment to the hole piece facing it; the bridge's two sides are the ring's poly-chord and
+/// both bridge ends split a segment. So: segments = 2 (bridge sides) + (outer segments + 1)
+/// + (hole segments + 1), patches = outer segments + 1 (the ring crosses every radial
+/// chord), no interior vertex, every other pair outer-hole.
+struct Designed {
+  int segments, patches, irregular, outer_hole;
+  double min_sj;  ///< floor under the measured scaled Jacobian (edge_length 0.1)
+};
+const std::map<std::string, Designed>& designed() {
+  static const std::map<std::string, Designed> d = {
+      // 4 sides facing 4 sides.
+      {"centred_square", {12, 5, 0, 5, 0.70}},
+      {"off_centre_square", {12, 5, 0, 5, 0.62}},
+      // The square's 4 corners carried onto the circle: 4 quarter arcs, each facing a side.
+      {"circle_in_square", {12, 5, 0, 5, 0.70}},
+      // A cornerless outer loop gets thesis 3.2.1's cuts (curvature maximum, half-way round,
+      // halves split until near linear: 4 quarter arcs), the hole their images.
+      {"annulus", {12, 5, 0, 5, 0.99}},
+      {"letter_o", {12, 5, 0, 5, 0.84}},
+      // The D: stem and bow (split once by the near-linear test) round a D-shaped counter
+      // whose corners face the outer ones; both bridge ends land on breaks: 3 + 3 + 2 + 2.
+      {"letter_d", {10, 4, 0, 4, 0.61}},
+  };
+  return d;
+}
+
 class HoledFace : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(HoledFace, MeshesWatertightUnfoldedAndWelded) {
@@ -193,15 +221,42 @@ TEST_P(HoledFace, MeshesWatertightUnfoldedAndWelded) {
   const PolyMesh& m = r.mesh;
   const MeshCheck check = check_mesh(m);
   const QuadQuality q = quad_quality(m);
+  // Pair kinds: a segment is on the outer loop, on a hole, or a bridge side.
+  auto kind = [&](int k) {
+    const Vec3 x = r.layout.boundary.at(r.layout.segmentation.start(k) +
+                                        0.5 * r.layout.segmentation.length_of(k, r.layout.boundary.length()));
+    if (distance_to_polyline(x, face.outer) < 1e-9) return 0;
+    for (const Polyline3& h : face.holes)
+      if (distance_to_polyline(x, h) < 1e-9) return 1;
+    return 2;
+  };
+  int outer_outer = 0, outer_hole = 0, hole_hole = 0;
+  for (const auto& pr : r.layout.pairs) {
+    const int a = kind(pr[0]), b = kind(pr[1]);
+    if (a == 2 || b == 2) continue;
+    outer_outer += a == 0 && b == 0;
+    outer_hole += a != b;
+    hole_hole += a == 1 && b == 1;
+  }
   std::cout << GetParam() << ": segments " << r.layout.segments() << " patches " << r.layout.patches.size()
+            << " irregular " << r.layout.irregular_vertices << " pairs outer-outer " << outer_outer
+            << " outer-hole " << outer_hole << " hole-hole " << hole_hole
             << " quads " << m.faces.size() << " min SJ " << q.min << " mean " << q.mean
             << " loops " << check.boundary_loops << "\n";
+  const Designed& want = designed().at(GetParam());
+  EXPECT_EQ(r.layout.segments(), want.segments);
+  EXPECT_EQ(static_cast<int>(r.layout.patches.size()), want.patches);
+  EXPECT_EQ(r.layout.irregular_vertices, want.irregular);
+  EXPECT_EQ(outer_hole, want.outer_hole);
+  EXPECT_EQ(outer_outer + hole_hole, 0);
   EXPECT_TRUE(check.watertight);
   EXPECT_EQ(check.boundary_loops, 1 + static_cast<int>(face.holes.size()));
-  EXPECT_GT(q.min, 0.0);
+  EXPECT_GT(q.min, want.min_sj);
+  const std::vector<char> folded = folded_faces(m, std::vector<int>(m.faces.size(), 0));
+  EXPECT_EQ(std::count(folded.begin(), folded.end(), 1), 0);
   EXPECT_EQ(q.quads, static_cast<int>(m.faces.size()));
   // Quad count: between the face's area over h^2 and three times that (the chords take the
-  // longest curve they cross; measured: 1800, 1920, 768, 860 for h = 0.1).
+  // longest curve they cross; measured for h = 0.1: 1800, 1920, 1800, 864, 860, 616).
   EXPECT_GE(static_cast<double>(m.faces.size()), face.area / 0.01);
   EXPECT_LE(static_cast<double>(m.faces.size()), 3 * face.area / 0.01);
   // The bridge is a ring of the layout: its two sides are one pair.
@@ -258,7 +313,8 @@ TEST_P(HoledFace, MeshesWatertightUnfoldedAndWelded) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, HoledFace,
-                         ::testing::Values("centred_square", "off_centre_square", "annulus", "letter_d", "letter_o"),
+                         ::testing::Values("centred_square", "off_centre_square", "circle_in_square", "annulus", "letter_d",
+                                           "letter_o"),
                          [](const auto& info) { return std::string(info.param); });
 
 class RefusedHoledFace : public ::testing::TestWithParam<const char*> {};
@@ -277,7 +333,7 @@ TEST_P(RefusedHoledFace, IsUnsolvableNotFolded) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, RefusedHoledFace,
-                         ::testing::Values("circle_in_square", "two_holes", "letter_a"),
+                         ::testing::Values("two_holes", "letter_a"),
                          [](const auto& info) { return std::string(info.param); });
 
 // ---- faces with holes inside a curve network (CurveNetwork::holes, quadrangulate) --------
@@ -341,10 +397,9 @@ TEST(InteriorLoopsNetwork, FilledHoleWeldsWithItsFace) {
   EXPECT_EQ(q.cycles[2].patches, 1);
 }
 
-// A face whose layout folds is never returned as surfaced: a requested cycle is Unsolvable at
-// its pointer (today the circle hole folds; docs/design/quad_holes.md), and if a later layout
-// meshes it, no quad may fold.
-TEST(InteriorLoopsNetwork, FoldingFaceIsUnsolvableNotReturned) {
+// The circle hole over the network path (one closed curve as the hole's cycle): the square's
+// corners carried onto the circle, a ring of 5 patches as in HoledFace/circle_in_square.
+TEST(InteriorLoopsNetwork, CircleHoleMeshesAsARing) {
   CurveNetwork net;
   net.cycles.push_back(square_curves(net, "o", 0, 0, 3, 3));
   Polyline3 circle;
@@ -357,15 +412,23 @@ TEST(InteriorLoopsNetwork, FoldingFaceIsUnsolvableNotReturned) {
   net.holes = {{0, 1}};
   QuadrangulateOptions o;
   o.edge_length = 0.1;
-  try {
-    const Quadrangulation q = quadrangulate(net, o, Deadline::never());
-    std::vector<int> group(q.mesh.faces.size(), 0);
-    const std::vector<char> folded = folded_faces(q.mesh, group);
-    EXPECT_EQ(std::count(folded.begin(), folded.end(), 1), 0);
-    EXPECT_TRUE(q.watertight);
-  } catch (const Unsolvable& e) {
-    EXPECT_EQ(e.where().front().pointer, "/cycles/0");
-  }
+  const Quadrangulation q = quadrangulate(net, o, Deadline::never());
+  const MeshCheck check = check_mesh(q.mesh);
+  std::vector<int> group(q.mesh.faces.size(), 0);
+  const std::vector<char> folded = folded_faces(q.mesh, group);
+  EXPECT_EQ(std::count(folded.begin(), folded.end(), 1), 0);
+  EXPECT_TRUE(q.watertight);
+  EXPECT_EQ(check.boundary_loops, 2);
+  EXPECT_GT(q.min_scaled_jacobian, 0.5);
+  ASSERT_EQ(q.cycles.size(), 2u);
+  EXPECT_EQ(q.cycles[0].segments, 12);
+  EXPECT_EQ(q.cycles[0].patches, 5);
+  double area = 0;
+  for (const auto& f : q.mesh.faces)
+    area += 0.5 * (q.mesh.vertices[f[2]] - q.mesh.vertices[f[0]]).cross(q.mesh.vertices[f[3]] - q.mesh.vertices[f[1]]).z();
+  const double polygon = 0.5 * 96 * 0.49 * std::sin(2 * std::numbers::pi / 96);  // the 96-gon hole
+  EXPECT_NEAR(area, 9.0 - polygon, 1e-3);
+  std::cout << "network circle: quads " << q.mesh.faces.size() << " min SJ " << q.min_scaled_jacobian << "\n";
 }
 
 TEST(InteriorLoopsNetwork, BadHolesAreInvalidInputAtTheirPointer) {
