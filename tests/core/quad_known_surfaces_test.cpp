@@ -298,8 +298,9 @@ TEST(QuadKnownSurfaces, ElongatedHexagonOnACylinderStaysNearTheCylinder) {
   // The curve between the chevron tips is put on the cylinder the boundary lies on. Each
   // patch's Coons then blends the long side (arc of +-0.8 rad) with the tip-to-tip arc
   // (+-1 rad) at equal arc fractions: chords across up to 0.2 rad, sagitta 0.2^2 / 8 =
-  // 5e-3 (the four-sided piece, a rectangle, has no such mismatch: 2e-3). Any 4-sided
-  // Coons of this hexagon, whatever its rails, puts that curve 0.157 inside.
+  // 5e-3 (the four-sided piece, a rectangle, has no such mismatch: 2e-3). The thesis'
+  // isoline, a Coons u-isoline of the two-patch strip whose rails are already the boundary's
+  // chevrons, puts that curve 0.157 inside.
   const Shape s{"cylinder hexagon", cylinder,
                 {{0.1, 0.3}, {0.9, 0.3}, {1.0, 0.5}, {0.9, 0.7}, {0.1, 0.7}, {0.0, 0.5}}, 0.01};
   check(s, {6, 2, 0, {}, 5e-3});
