@@ -21,6 +21,8 @@ namespace {
 constexpr double kPinned = 1e3;
 /// Added to the cost of a pair whose strip would cross a hole (hole_aware_costs).
 constexpr double kThroughHole = 10;
+/// Added to the cost of a pair of two outer-loop segments (hole_aware_costs).
+constexpr double kOuterToOuter = 10;
 
 Vec3 vector_area(const Polyline3& p) {
   Vec3 a = Vec3::Zero();
@@ -117,6 +119,18 @@ std::vector<Vec2> flat_polygon(const Polyline3& p, const PlaneFrame& flat) {
   return out;
 }
 
+/// True when x lies within `tol` of the closed polyline p.
+bool near_polyline(const Vec3& x, const Polyline3& p, double tol) {
+  for (size_t k = 0; k < p.size(); ++k) {
+    const Vec3& a = p[k];
+    const Vec3& b = p[(k + 1) % p.size()];
+    const double l2 = (b - a).squaredNorm();
+    const double t = l2 > 0 ? std::clamp((x - a).dot(b - a) / l2, 0.0, 1.0) : 0.0;
+    if ((a + t * (b - a) - x).norm() <= tol) return true;
+  }
+  return false;
+}
+
 struct BridgeEnds { size_t p = 0, q = 0; double d2 = 0; };
 
 /// The shortest straight segment between the samples of segment bi of `loop` (bridge
@@ -196,12 +210,19 @@ bool bridge_crosses(const Vec3& a, const Vec3& b, const std::vector<const Polyli
 /// - Through a hole: a pair whose strip of quads would have to cross a hole (the straight
 ///   line between the two segments' middle points meets a hole's edge) gets kThroughHole
 ///   added, above any real c_ij (< 1 + pi w_b), so it is taken only when nothing else is left
-///   and refinement cuts segments to avoid it.
+///   and refinement cuts segments to avoid it. A hole's own segments facing each other
+///   across it meet no edge; their line's middle point lies inside the hole, which counts too.
+/// - Outer to outer: a face with holes is laid out as rings (docs/design/quad_holes.md): every
+///   poly-chord but the bridges' joins a hole to the outer loop or to another hole. A pair of
+///   two outer-loop segments (middle points on `outer`) gets kOuterToOuter added, so it is
+///   taken only when nothing else is left. Without it the matching runs rows of quads past
+///   the holes (two parallel outer sides have the lowest c_ij), leaving the hole pieces next
+///   to a bridge to pair with each other across it (two holes in a rectangle folded so).
 /// Segments are recognised by their end and middle points, which survive refinement (the
 /// sides are locked), snapping and sub-cycle splits. Deterministic.
 std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> hole_aware_costs(
-    const std::vector<std::array<Vec3, 2>>& bridges, const std::vector<Polyline3>& holes, const Vec3& normal,
-    double tolerance) {
+    const std::vector<std::array<Vec3, 2>>& bridges, const std::vector<Polyline3>& holes, const Polyline3& outer,
+    const Vec3& normal, double tolerance) {
   return [=](const std::vector<SegmentShape>& shapes, Eigen::MatrixXd& cost) {
     const int n = static_cast<int>(shapes.size());
     auto find = [&](const Vec3& from, const Vec3& to) {
@@ -235,9 +256,13 @@ std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> hole_awa
       const Polyline3& p = shapes[static_cast<size_t>(k)].samples;
       return p[p.size() / 2];
     };
+    std::vector<char> on_outer(static_cast<size_t>(n), 0);
+    for (int k = 0; k < n; ++k) on_outer[static_cast<size_t>(k)] = near_polyline(middle(k), outer, 1e3 * tolerance);
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) {
         if (pinned[static_cast<size_t>(i)] || pinned[static_cast<size_t>(j)]) continue;
+        if (on_outer[static_cast<size_t>(i)] && on_outer[static_cast<size_t>(j)])
+          cost(i, j) = cost(j, i) = kOuterToOuter + cost(i, j);
         if (bridge_crosses(middle(i), middle(j), loops, normal) || inside_a_hole(0.5 * (middle(i) + middle(j))))
           cost(i, j) = cost(j, i) = kThroughHole + cost(i, j);
       }
@@ -492,7 +517,7 @@ HoledMesh quadrangulate_with_holes(const Polyline3& outer, const std::vector<Pol
                                             1e-9 * diagonal(outer)))
     lo.locked_segments.push_back(r);
   lo.refinement.adjust_costs =
-      hole_aware_costs(out.bridged.bridges, holes, vector_area(outer), 1e-9 * diagonal(outer));
+      hole_aware_costs(out.bridged.bridges, holes, outer, vector_area(outer), 1e-9 * diagonal(outer));
   out.layout = cycle_layout(out.bridged.loop, out.bridged.joins, lo, deadline);
   const double diam = diagonal(outer);
   const double h = edge_length > 0 && std::isfinite(edge_length) ? edge_length : diam / 50.0;
@@ -747,7 +772,7 @@ void add_hole_layout_options(const BridgedNetwork& bridged, int cycle, const Cyc
                                             options.segmentation.corners, 1e-9 * diagonal(boundary.points)))
     options.locked_segments.push_back(r);
   options.segmentation = outer_scaled(options.segmentation, bridged.outer_length[c], boundary.length);
-  options.refinement.adjust_costs = hole_aware_costs(bridged.bridges[c], bridged.hole_points[c],
+  options.refinement.adjust_costs = hole_aware_costs(bridged.bridges[c], bridged.hole_points[c], bridged.outer_points[c],
                                                      vector_area(boundary.points), 1e-9 * diagonal(boundary.points));
 }
 

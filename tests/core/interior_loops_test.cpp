@@ -192,23 +192,29 @@ double distance_to_polyline(const Vec3& x, const Polyline3& p) {
 /// + (hole segments + 1), patches = outer segments + 1 (the ring crosses every radial
 /// chord), no interior vertex, every other pair outer-hole.
 struct Designed {
-  int segments, patches, irregular, outer_hole;
+  int segments, patches, irregular, outer_hole, hole_hole;
   double min_sj;  ///< floor under the measured scaled Jacobian (edge_length 0.1)
 };
 const std::map<std::string, Designed>& designed() {
   static const std::map<std::string, Designed> d = {
       // 4 sides facing 4 sides.
-      {"centred_square", {12, 5, 0, 5, 0.70}},
-      {"off_centre_square", {12, 5, 0, 5, 0.62}},
+      {"centred_square", {12, 5, 0, 5, 0, 0.70}},
+      {"off_centre_square", {12, 5, 0, 5, 0, 0.62}},
       // The square's 4 corners carried onto the circle: 4 quarter arcs, each facing a side.
-      {"circle_in_square", {12, 5, 0, 5, 0.70}},
+      {"circle_in_square", {12, 5, 0, 5, 0, 0.70}},
       // A cornerless outer loop gets thesis 3.2.1's cuts (curvature maximum, half-way round,
       // halves split until near linear: 4 quarter arcs), the hole their images.
-      {"annulus", {12, 5, 0, 5, 0.99}},
-      {"letter_o", {12, 5, 0, 5, 0.84}},
+      {"annulus", {12, 5, 0, 5, 0, 0.99}},
+      {"letter_o", {12, 5, 0, 5, 0, 0.84}},
       // The D: stem and bow (split once by the near-linear test) round a D-shaped counter
       // whose corners face the outer ones; both bridge ends land on breaks: 3 + 3 + 2 + 2.
-      {"letter_d", {10, 4, 0, 4, 0.61}},
+      {"letter_d", {10, 4, 0, 4, 0, 0.61}},
+      // Two holes: each bridged to the outer loop, each its own ring. The face parts half-way
+      // between them: the long sides are cut there (outer: 2 short sides split by the bridge
+      // ends + 2 halved long sides = 8; holes 5 + 5; bridge sides 4). The sides facing each
+      // other are one chord crossing both rings; ring 1 crosses hole 1's 5 chords, ring 2
+      // hole 2's: 10 patches, no interior vertex, pairs: 8 outer-hole, 1 hole-hole.
+      {"two_holes", {22, 10, 0, 8, 1, 0.43}},
   };
   return d;
 }
@@ -248,7 +254,8 @@ TEST_P(HoledFace, MeshesWatertightUnfoldedAndWelded) {
   EXPECT_EQ(static_cast<int>(r.layout.patches.size()), want.patches);
   EXPECT_EQ(r.layout.irregular_vertices, want.irregular);
   EXPECT_EQ(outer_hole, want.outer_hole);
-  EXPECT_EQ(outer_outer + hole_hole, 0);
+  EXPECT_EQ(hole_hole, want.hole_hole);
+  EXPECT_EQ(outer_outer, 0);
   EXPECT_TRUE(check.watertight);
   EXPECT_EQ(check.boundary_loops, 1 + static_cast<int>(face.holes.size()));
   EXPECT_GT(q.min, want.min_sj);
@@ -256,7 +263,7 @@ TEST_P(HoledFace, MeshesWatertightUnfoldedAndWelded) {
   EXPECT_EQ(std::count(folded.begin(), folded.end(), 1), 0);
   EXPECT_EQ(q.quads, static_cast<int>(m.faces.size()));
   // Quad count: between the face's area over h^2 and three times that (the chords take the
-  // longest curve they cross; measured for h = 0.1: 1800, 1920, 1800, 864, 860, 616).
+  // longest curve they cross; measured for h = 0.1: 1800, 1920, 1800, 864, 860, 616, 3300).
   EXPECT_GE(static_cast<double>(m.faces.size()), face.area / 0.01);
   EXPECT_LE(static_cast<double>(m.faces.size()), 3 * face.area / 0.01);
   // The bridge is a ring of the layout: its two sides are one pair.
@@ -314,7 +321,7 @@ TEST_P(HoledFace, MeshesWatertightUnfoldedAndWelded) {
 
 INSTANTIATE_TEST_SUITE_P(Shapes, HoledFace,
                          ::testing::Values("centred_square", "off_centre_square", "circle_in_square", "annulus", "letter_d",
-                                           "letter_o"),
+                                           "letter_o", "two_holes"),
                          [](const auto& info) { return std::string(info.param); });
 
 class RefusedHoledFace : public ::testing::TestWithParam<const char*> {};
@@ -333,7 +340,7 @@ TEST_P(RefusedHoledFace, IsUnsolvableNotFolded) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, RefusedHoledFace,
-                         ::testing::Values("two_holes", "letter_a"),
+                         ::testing::Values("letter_a"),
                          [](const auto& info) { return std::string(info.param); });
 
 // ---- faces with holes inside a curve network (CurveNetwork::holes, quadrangulate) --------
@@ -429,6 +436,35 @@ TEST(InteriorLoopsNetwork, CircleHoleMeshesAsARing) {
   const double polygon = 0.5 * 96 * 0.49 * std::sin(2 * std::numbers::pi / 96);  // the 96-gon hole
   EXPECT_NEAR(area, 9.0 - polygon, 1e-3);
   std::cout << "network circle: quads " << q.mesh.faces.size() << " min SJ " << q.min_scaled_jacobian << "\n";
+}
+
+// Two holes over the network path: the double ring of HoledFace/two_holes, welded across
+// both bridges.
+TEST(InteriorLoopsNetwork, TwoHolesMeshAsTwoRings) {
+  CurveNetwork net;
+  net.cycles.push_back(square_curves(net, "o", 0, 0, 5, 3));
+  net.cycles.push_back(square_curves(net, "a", 1, 1, 2, 2));
+  net.cycles.push_back(square_curves(net, "b", 3, 1, 4, 2));
+  net.holes = {{0, 1}, {0, 2}};
+  QuadrangulateOptions o;
+  o.edge_length = 0.1;
+  const Quadrangulation q = quadrangulate(net, o, Deadline::never());
+  const MeshCheck check = check_mesh(q.mesh);
+  std::vector<int> group(q.mesh.faces.size(), 0);
+  const std::vector<char> folded = folded_faces(q.mesh, group);
+  EXPECT_EQ(std::count(folded.begin(), folded.end(), 1), 0);
+  EXPECT_TRUE(q.watertight);
+  EXPECT_EQ(check.boundary_loops, 3);
+  ASSERT_EQ(q.cycles.size(), 3u);
+  EXPECT_EQ(q.cycles[0].segments, 22);
+  EXPECT_EQ(q.cycles[0].patches, 10);
+  EXPECT_EQ(q.cycles[1].patches, 0);
+  EXPECT_EQ(q.cycles[2].patches, 0);
+  double area = 0;
+  for (const auto& f : q.mesh.faces)
+    area += 0.5 * (q.mesh.vertices[f[2]] - q.mesh.vertices[f[0]]).cross(q.mesh.vertices[f[3]] - q.mesh.vertices[f[1]]).z();
+  EXPECT_NEAR(area, 13.0, 1e-9);  // straight sides: exact
+  std::cout << "network two holes: quads " << q.mesh.faces.size() << " min SJ " << q.min_scaled_jacobian << "\n";
 }
 
 TEST(InteriorLoopsNetwork, BadHolesAreInvalidInputAtTheirPointer) {
