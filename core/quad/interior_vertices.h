@@ -25,8 +25,9 @@ struct InteriorVertexOptions {
   /// lie on many quadrics, runner_up ~ residual ~ 0).
   double quadric_uncertainty = 0.01;
   /// A point whose nearest quadric point is farther than this times the boundary's radius
-  /// is not near the boundary's surface: the quadric is then not used (ours).
-  double quadric_max_move = 0.5;
+  /// is not near the boundary's surface: the quadric is then not used (ours; a cap's
+  /// height over its boundary's plane stays below its radius up to a hemisphere).
+  double quadric_max_move = 1.0;
 };
 
 /// Positions of all layout vertices: the first `layout.segments` are `boundary` (the

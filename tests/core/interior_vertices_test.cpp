@@ -122,6 +122,18 @@ TEST(InteriorGeometry, SphericalHexagonCentreIsThePole) {
   EXPECT_EQ(t.curves, interior_edge_curves(l, eq31, sides, 17));
 }
 
+TEST(InteriorGeometry, DeepSphericalCapCentreIsThePole) {
+  // Corners 69 deg from the pole: eq. 3.1's centre is 0.64 below it (0.7 boundary radii).
+  const auto sides = spherical_hexagon(1.2);
+  const PolychordLayout l = polychord_layout(kHexagonPartner, angles(6));
+  const std::vector<Vec3> eq31 = interior_vertex_positions(l, starts(sides), {}, Deadline::never());
+  EXPECT_NEAR(eq31[6].z(), std::cos(1.2), 1e-6);
+  const InteriorGeometry g = interior_geometry(l, eq31, sides, {}, 17);
+  ASSERT_TRUE(g.on_quadric);
+  EXPECT_LT((g.vertices[6] - Vec3(0, 0, 1)).norm(), 1e-8);
+  EXPECT_GT(layout_quality(l, g.vertices).min, 0.0);
+}
+
 TEST(InteriorGeometry, PlanarLayoutIsExactlyTheThesisGeometry) {
   // A planar hexagon with bulging (circular) sides: no quadric is used, every point has z = 0.
   std::vector<Polyline3> sides;
