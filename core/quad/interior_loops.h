@@ -43,7 +43,9 @@ struct BridgedLoop {
 /// Thesis 3.4: for each hole (input order) the pair of segments, one on the loop built so
 /// far (outer loop or an already bridged hole, bridge samples excluded) and one on the hole,
 /// with the least matching cost c_ij is located, and the shortest straight segment between
-/// their samples becomes a bridge. The cycle is walked outer -> bridge -> hole (in the
+/// their samples becomes a bridge. Pairs on the outer loop are tried first (each hole then
+/// gets a ring of its own; docs/design/quad_holes.md), an earlier hole only when no bridge
+/// to the outer loop crosses no loop. The cycle is walked outer -> bridge -> hole (in the
 /// opposite orientation of the outer loop; holes are reversed if needed) -> bridge back.
 /// `outer` and `holes`: closed implicitly, >= 3 points each. The bridge is not checked for
 /// crossing other loops. Throws InvalidInput (at "/holes") for degenerate loops.
@@ -57,8 +59,11 @@ struct HoledMesh {
 };
 
 /// Quadrangulates a face with holes: bridges (above), lays out the single cycle as usual
-/// (cycle_layout, thesis 3.2), meshes it with `edge_length` and welds the two sides of
-/// every bridge (vertices within 1e-7 of the loop's diagonal). Unsolvable at "/holes" when
+/// (cycle_layout, thesis 3.2) with the bridge sides locked and pinned to each other, pairs
+/// through a hole and pairs of two outer segments ranked last, and a hole without corners
+/// given the outer loop's breaks by polar angle (ring layouts, docs/design/quad_holes.md),
+/// meshes it with `edge_length` and welds the two sides of every bridge (vertices within
+/// 1e-7 of the loop's diagonal). Unsolvable at "/holes" when
 /// the layout fails (no perfect matching), or the mesh is not watertight with 1 + holes
 /// boundary loops, or a quad is folded (scaled Jacobian <= 0). Deterministic.
 HoledMesh quadrangulate_with_holes(const Polyline3& outer, const std::vector<Polyline3>& holes,
@@ -95,9 +100,10 @@ BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vect
                                     const InteriorLoopOptions& options = {});
 
 /// Layout options for bridged cycle `cycle` of `bridged`, walked as `boundary`: every bridge
-/// step one locked segment, the bridge sides pinned to each other and pairs across a hole
-/// penalised (costs as in quadrangulate_with_holes), the corner window scaled back to the
-/// outer loop's length.
+/// step one locked segment, the bridge sides pinned to each other, pairs across a hole and
+/// pairs of two outer segments penalised, cornerless holes given the outer loop's breaks
+/// (all as in quadrangulate_with_holes), the corner window scaled back to the outer loop's
+/// length.
 void add_hole_layout_options(const BridgedNetwork& bridged, int cycle, const CycleBoundary& boundary,
                              CycleLayoutOptions& options);
 

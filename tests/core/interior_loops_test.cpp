@@ -206,8 +206,8 @@ const std::map<std::string, Designed>& designed() {
       // halves split until near linear: 4 quarter arcs), the hole their images.
       {"annulus", {12, 5, 0, 5, 0, 0.99}},
       {"letter_o", {12, 5, 0, 5, 0, 0.84}},
-      // The D: stem and bow (split once by the near-linear test) round a D-shaped counter
-      // whose corners face the outer ones; both bridge ends land on breaks: 3 + 3 + 2 + 2.
+      // The D: stem and bow (split once by the near-linear test: 3 segments) round a D-shaped
+      // counter (3 likewise) whose corners face the outer ones: (3 + 1) + (3 + 1) + 2.
       {"letter_d", {10, 4, 0, 4, 0, 0.61}},
       // Two holes: each bridged to the outer loop, each its own ring. The face parts half-way
       // between them: the long sides are cut there (outer: 2 short sides split by the bridge
