@@ -512,6 +512,7 @@ HoledMesh quadrangulate_with_holes(const Polyline3& outer, const std::vector<Pol
   out.bridged = bridge_interior_loops(outer, holes, options);
   CycleLayoutOptions lo;
   lo.segmentation = outer_scaled(options.segmentation, loop_length(outer), loop_length(out.bridged.loop));
+  lo.error_pointer = "/holes";
   lo.locked_segments = out.bridged.bridge_sides;
   for (const auto& r : radial_hole_segments(out.bridged.loop, outer, holes, options.segmentation.corners,
                                             1e-9 * diagonal(outer)))

@@ -171,6 +171,13 @@ std::map<std::string, Face> faces() {
   f["letter_d"] = tilted(letter_d(0, 1.5, 2.0, 1.5, 0.05), {letter_d(0.6, 1.5, 0.9, 0.8, 0.05)});
   f["letter_a"] = tilted(polygon2({{0, 0}, {0.9, 0}, {1.15, 0.9}, {1.85, 0.9}, {2.1, 0}, {3, 0}, {1.9, 4}, {1.1, 4}}),
                          {polygon2({{1.3, 1.6}, {1.7, 1.6}, {1.5, 2.8}})});
+  f["circle_in_rectangle"] = tilted(polygon2({{0, 0}, {4, 0}, {4, 2}, {0, 2}}), {ellipse(2, 1, 0.6, 0.6, 80)});
+  f["ellipse_in_circle"] = tilted(ellipse(0, 0, 2, 2, 160), {ellipse(0.3, 0, 0.8, 0.5, 80)});
+  f["two_circles"] = tilted(polygon2({{0, 0}, {5, 0}, {5, 3}, {0, 3}}),
+                            {ellipse(1.5, 1.5, 0.6, 0.6, 80), ellipse(3.5, 1.5, 0.6, 0.6, 80)});
+  f["three_holes"] = tilted(polygon2({{0, 0}, {7, 0}, {7, 3}, {0, 3}}),
+                            {polygon2({{1, 1}, {2, 1}, {2, 2}, {1, 2}}), polygon2({{3, 1}, {4, 1}, {4, 2}, {3, 2}}),
+                             polygon2({{5, 1}, {6, 1}, {6, 2}, {5, 2}})});
   return f;
 }
 
@@ -202,10 +209,12 @@ const std::map<std::string, Designed>& designed() {
       {"off_centre_square", {12, 5, 0, 5, 0, 0.62}},
       // The square's 4 corners carried onto the circle: 4 quarter arcs, each facing a side.
       {"circle_in_square", {12, 5, 0, 5, 0, 0.70}},
+      {"circle_in_rectangle", {12, 5, 0, 5, 0, 0.47}},
       // A cornerless outer loop gets thesis 3.2.1's cuts (curvature maximum, half-way round,
       // halves split until near linear: 4 quarter arcs), the hole their images.
       {"annulus", {12, 5, 0, 5, 0, 0.99}},
       {"letter_o", {12, 5, 0, 5, 0, 0.84}},
+      {"ellipse_in_circle", {12, 5, 0, 5, 0, 0.65}},
       // The D: stem and bow (split once by the near-linear test: 3 segments) round a D-shaped
       // counter (3 likewise) whose corners face the outer ones: (3 + 1) + (3 + 1) + 2.
       {"letter_d", {10, 4, 0, 4, 0, 0.61}},
@@ -263,7 +272,7 @@ TEST_P(HoledFace, MeshesWatertightUnfoldedAndWelded) {
   EXPECT_EQ(std::count(folded.begin(), folded.end(), 1), 0);
   EXPECT_EQ(q.quads, static_cast<int>(m.faces.size()));
   // Quad count: between the face's area over h^2 and three times that (the chords take the
-  // longest curve they cross; measured for h = 0.1: 1800, 1920, 1800, 864, 860, 616, 3300).
+  // longest curve they cross; measured for h = 0.1: 1800, 1920, 1800, 864, 860, 616, 3300, 2040, 2193).
   EXPECT_GE(static_cast<double>(m.faces.size()), face.area / 0.01);
   EXPECT_LE(static_cast<double>(m.faces.size()), 3 * face.area / 0.01);
   // The bridge is a ring of the layout: its two sides are one pair.
@@ -321,13 +330,14 @@ TEST_P(HoledFace, MeshesWatertightUnfoldedAndWelded) {
 
 INSTANTIATE_TEST_SUITE_P(Shapes, HoledFace,
                          ::testing::Values("centred_square", "off_centre_square", "circle_in_square", "annulus", "letter_d",
-                                           "letter_o", "two_holes"),
+                                           "letter_o", "two_holes", "circle_in_rectangle", "ellipse_in_circle"),
                          [](const auto& info) { return std::string(info.param); });
 
 class RefusedHoledFace : public ::testing::TestWithParam<const char*> {};
 
-// Known limitation (docs/design/quad_holes.md): these layouts fold; the mesher says so
-// (Unsolvable at /holes) instead of returning overlapping quads.
+// Known limitations (docs/design/quad_holes.md): the "A" and two circle holes fold, three
+// holes in a row find no perfect matching; the mesher says so (Unsolvable at /holes)
+// instead of returning overlapping quads.
 TEST_P(RefusedHoledFace, IsUnsolvableNotFolded) {
   const Face face = faces().at(GetParam());
   try {
@@ -340,7 +350,7 @@ TEST_P(RefusedHoledFace, IsUnsolvableNotFolded) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, RefusedHoledFace,
-                         ::testing::Values("letter_a"),
+                         ::testing::Values("letter_a", "two_circles", "three_holes"),
                          [](const auto& info) { return std::string(info.param); });
 
 // ---- faces with holes inside a curve network (CurveNetwork::holes, quadrangulate) --------
