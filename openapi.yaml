@@ -458,6 +458,12 @@ components:
                   present (false) only for a found cycle (the request named no cycles) that
                   could not be surfaced; it has no patches and `problem` says why
               problem: { type: string }
+              fallback_layout:
+                type: boolean
+                description: >-
+                  present (true) only when the thesis' matching could not lay the cycle out
+                  without folding and a simpler layout was used instead: one patch on its four
+                  sharpest corners, or its sides halved round one vertex
         stats:
           type: object
           required: [cycles, patches, quads, vertices, irregular_vertices, t_junctions, watertight, solve_ms]

@@ -54,6 +54,7 @@ std::string response_json(const quad::Quadrangulation& q, double solve_ms, bool 
       cycle["surfaced"] = false;
       cycle["problem"] = c.problem;
     }
+    if (c.fallback_layout) cycle["fallback_layout"] = true;
     cycles.push_back(std::move(cycle));
   }
   out["cycles"] = std::move(cycles);

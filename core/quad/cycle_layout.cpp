@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "core/mesh/mesh_checks.h"
+#include "core/mesh/quad_quality.h"
 #include "core/quad/coons_patch.h"
 #include "core/quad/corners.h"
 
@@ -289,6 +290,24 @@ Snapped snapped(const ClosedCurve& c, const Segmentation& seg, const std::string
   return {r, rotated};
 }
 
+/// `m`'s breaks moved onto input samples (snapped()), its partners and costs shifted with
+/// the segments when the last break moved onto sample 0.
+void snap_matching(const ClosedCurve& curve, MatchedSegmentation& m, const std::string& where) {
+  const Snapped snap = snapped(curve, m.segmentation, where);
+  if (snap.rotated) {
+    // Segment i became i+1: shift the partners and costs with it.
+    const int n = m.size();
+    std::vector<int> p(n);
+    for (int i = 0; i < n; ++i) p[(i + 1) % n] = (m.partner[i] + 1) % n;
+    m.partner = p;
+    Eigen::MatrixXd c(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) c((i + 1) % n, (j + 1) % n) = m.cost(i, j);
+    m.cost = c;
+  }
+  m.segmentation = snap.seg;
+}
+
 CycleLayout layout_loop(const ClosedCurve& curve, const Segmentation& initial,
                         const CycleLayoutOptions& options, const std::vector<Vec3>& corners,
                         const Deadline& deadline, int depth) {
@@ -304,21 +323,7 @@ CycleLayout layout_loop(const ClosedCurve& curve, const Segmentation& initial,
   for (int p : m.partner)
     if (p < 0)
       throw Unsolvable(options.error_pointer, "no perfect stable matching of the cycle's segments was found");
-  if (options.snap_to_samples) {
-    const Snapped snap = snapped(curve, m.segmentation, options.error_pointer);
-    if (snap.rotated) {
-      // Segment i became i+1: shift the partners and costs with it.
-      const int n = m.size();
-      std::vector<int> p(n);
-      for (int i = 0; i < n; ++i) p[(i + 1) % n] = (m.partner[i] + 1) % n;
-      m.partner = p;
-      Eigen::MatrixXd c(n, n);
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) c((i + 1) % n, (j + 1) % n) = m.cost(i, j);
-      m.cost = c;
-    }
-    m.segmentation = snap.seg;
-  }
+  if (options.snap_to_samples) snap_matching(curve, m, options.error_pointer);
   if (polychord_graph_connected(m.partner)) {
     std::optional<CycleLayout> out = connected_layout(curve, m, options, corners, deadline);
     if (!out) throw Unsolvable(options.error_pointer, "no valid quad layout for the cycle's segment pairs");
@@ -402,6 +407,73 @@ Segmentation with_locked_segments(const ClosedCurve& curve, const Segmentation& 
   return out;
 }
 
+/// A fixed segmentation with its pairing, tried when the thesis' matching fails.
+struct FallbackMatching {
+  Segmentation segmentation;
+  std::vector<int> partner;
+};
+
+/// The fallback layouts of a cycle (ours, docs/design/quad_fallback.md):
+/// - one patch on the four sharpest corners, opposite sides paired, when there are >= 4;
+/// - midpoint subdivision of the sides between the corners (or, with fewer than 3 corners,
+///   between the initial segmentation's breaks): every side halved, each second half paired
+///   with the first half two sides on, n patches round one vertex (what the thesis' matching
+///   gives a triangle or a pentagon, Fig. 3.10).
+/// Segments too short for the loop's samples are caught when the breaks are snapped.
+std::vector<FallbackMatching> fallback_matchings(const ClosedCurve& curve, const Corners& corners,
+                                                 const Segmentation& initial) {
+  const double len = curve.length();
+  std::vector<FallbackMatching> out;
+  std::vector<double> at;
+  for (int k : corners.samples) at.push_back(curve.arc[static_cast<size_t>(k)]);
+  if (at.size() >= 4) {
+    std::vector<size_t> order(at.size());
+    for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return corners.turn_deg[a] > corners.turn_deg[b]; });
+    FallbackMatching one;
+    for (size_t k = 0; k < 4; ++k) one.segmentation.breaks.push_back(at[order[k]]);
+    std::sort(one.segmentation.breaks.begin(), one.segmentation.breaks.end());
+    one.segmentation.locked.assign(4, 0);
+    one.partner = {2, 3, 0, 1};
+    out.push_back(std::move(one));
+  }
+  if (at.size() < 3) at = initial.breaks;
+  const int n = static_cast<int>(at.size());
+  if (n >= 3) {
+    FallbackMatching mid;
+    for (int k = 0; k < n; ++k) {
+      const double a = at[static_cast<size_t>(k)];
+      const double b = k + 1 < n ? at[static_cast<size_t>(k) + 1] : at[0] + len;
+      mid.segmentation.breaks.push_back(a);
+      mid.segmentation.breaks.push_back(curve.wrap(0.5 * (a + b)));
+    }
+    std::sort(mid.segmentation.breaks.begin(), mid.segmentation.breaks.end());
+    mid.segmentation.locked.assign(static_cast<size_t>(2 * n), 0);
+    // Halves in loop order from the first corner: side k is 2k (first half), 2k+1 (second).
+    // Sorting keeps that order unless the last midpoint wrapped past 0, which rotates it.
+    const int shift = mid.segmentation.breaks.front() < at.front() ? 1 : 0;
+    mid.partner.assign(static_cast<size_t>(2 * n), -1);
+    for (int k = 0; k < n; ++k) {
+      const int second = (2 * k + 1 + shift) % (2 * n);
+      const int first_two_on = (2 * ((k + 2) % n) + shift) % (2 * n);
+      mid.partner[static_cast<size_t>(second)] = first_two_on;
+      mid.partner[static_cast<size_t>(first_two_on)] = second;
+    }
+    out.push_back(std::move(mid));
+  }
+  return out;
+}
+
+/// Whether the layout's quads fold when meshed at `edge_length` (0: about 40 intervals across
+/// the cycle): a scaled Jacobian <= 0 or neighbours facing opposite ways.
+bool layout_folds(const CycleLayout& l, double edge_length) {
+  const double h = edge_length > 0 ? edge_length : l.boundary.diameter() / 40;
+  const PolyMesh mesh = mesh_cycle_layout(l, chord_intervals(l, h));
+  const std::vector<char> folded = folded_faces(mesh, std::vector<int>(mesh.faces.size(), 0));
+  return std::find(folded.begin(), folded.end(), 1) != folded.end();
+}
+
 }  // namespace
 
 CycleLayout cycle_layout(const Polyline3& loop, const std::vector<int>& joins,
@@ -411,10 +483,41 @@ CycleLayout cycle_layout(const Polyline3& loop, const std::vector<int>& joins,
   Segmentation initial = initial_segmentation(curve, j, options.segmentation);
   if (!options.locked_segments.empty()) initial = with_locked_segments(curve, initial, options.locked_segments);
   // The real corners: breaks there are never merged (sub-loops share these points).
+  const Corners found = find_corners(curve.points, j, options.segmentation.corners);
   std::vector<Vec3> corners;
-  for (int k : find_corners(curve.points, j, options.segmentation.corners).samples)
-    corners.push_back(curve.points[static_cast<size_t>(k)]);
-  return layout_loop(curve, initial, options, corners, deadline, 0);
+  for (int k : found.samples) corners.push_back(curve.points[static_cast<size_t>(k)]);
+  const bool may_fall_back = options.fallback && options.locked_segments.empty();
+  if (!may_fall_back) return layout_loop(curve, initial, options, corners, deadline, 0);
+
+  std::optional<CycleLayout> thesis;
+  std::optional<Unsolvable> failure;
+  try {
+    thesis = layout_loop(curve, initial, options, corners, deadline, 0);
+    if (!layout_folds(*thesis, options.fold_check_edge_length)) return std::move(*thesis);
+  } catch (const Unsolvable& e) {
+    failure = e;
+  }
+  // The thesis' layout failed or folds: the best fallback that does not fold, by the
+  // scaled Jacobian of its patches.
+  std::optional<CycleLayout> best;
+  for (const FallbackMatching& f : fallback_matchings(curve, found, initial)) {
+    deadline.check("layout");
+    MatchedSegmentation m = with_partner(curve, f.segmentation, f.partner, options.refinement);
+    try {
+      if (options.snap_to_samples) snap_matching(curve, m, options.error_pointer);
+    } catch (const Unsolvable&) {
+      continue;
+    }
+    std::optional<CycleLayout> l = connected_layout(curve, m, options, corners, deadline);
+    if (!l || layout_folds(*l, options.fold_check_edge_length)) continue;
+    if (!best || l->min_scaled_jacobian > best->min_scaled_jacobian) best = std::move(l);
+  }
+  if (best) {
+    best->fallback = true;
+    return std::move(*best);
+  }
+  if (thesis) return std::move(*thesis);  // folds: the caller's fold check reports it
+  throw *failure;
 }
 
 std::vector<int> chord_intervals(const CycleLayout& layout, double edge_length) {

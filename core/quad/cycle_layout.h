@@ -31,6 +31,15 @@ struct CycleLayoutOptions {
   std::vector<std::array<int, 2>> locked_segments;
   /// JSON pointer named by the Unsolvable errors (quadrangulate() passes "/cycles/<i>").
   std::string error_pointer = "/cycles";
+  /// When the thesis' layout fails or folds, fall back to one patch on the four sharpest
+  /// corners or to midpoint subdivision of the sides, whichever does not fold and has the
+  /// better scaled Jacobian (cycles without locked segments only). Ours:
+  /// docs/design/quad_fallback.md.
+  bool fallback = true;
+  /// Edge length the fold test of `fallback` meshes the layout at (0: the cycle's diameter
+  /// / 40). quadrangulate() passes the network's edge length: folds are judged at the
+  /// resolution that is served.
+  double fold_check_edge_length = 0;
 };
 
 /// One four-sided patch: side k runs corners[k] -> corners[k+1] along curves[sides[k]]
@@ -61,6 +70,7 @@ struct CycleLayout {
   double min_scaled_jacobian = 0;         ///< of the coarse patches (corner positions)
   int merged_polychords = 0;              ///< smooth adjacent chord pairs merged (thesis 3.2.2)
   int dislocation_swaps = 0;              ///< pair swaps that removed an interior vertex
+  bool fallback = false;                  ///< a fallback layout (CycleLayoutOptions::fallback)
 
   int segments() const { return segmentation.size(); }
   /// Side k of patch p walked corners[k] -> corners[k+1].

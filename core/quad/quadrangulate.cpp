@@ -249,7 +249,6 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
   // ---- segmentation: corners, then breakpoints per curve ----------------------------------
   std::vector<std::vector<int>> corner_samples(static_cast<size_t>(n_cycles));
   std::vector<std::optional<CycleLayout>> general(static_cast<size_t>(n_cycles));
-  std::vector<ProblemLocation> unsupported;
   std::vector<std::optional<std::string>> unsurfaced(static_cast<size_t>(n_cycles));
   for (int c = 0; c < n_cycles; ++c) {
     deadline.check("segmentation");
@@ -264,6 +263,7 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
       lo.segmentation.corners = options.corners;
       lo.snap_to_samples = true;
       lo.error_pointer = cycle_where(c);
+      lo.fold_check_edge_length = h;
       // No segment shorter than two sample spacings: the breaks are snapped to samples, and
       // a small face of a dense sketch holds only 10-20 of them (docs/design/networks.md).
       const double min_fraction = 2 * median_spacing(b) / b.length;
@@ -282,14 +282,6 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
       }
       corner_samples[static_cast<size_t>(c)] = layout_boundary_samples(*general[static_cast<size_t>(c)], b);
     }
-  }
-  if (!unsupported.empty()) {
-    const std::string detail =
-        unsupported.size() == 1 ? unsupported.front().message
-                                : std::to_string(unsupported.size()) +
-                                      " cycles are not four-sided; only four-sided cycles are "
-                                      "supported here (first: " + unsupported.front().message + ")";
-    throw Unsolvable(detail, unsupported);
   }
   // Boundary sample at the start of every segment (reported per cycle, for diagnostics).
   std::vector<std::vector<int>> segment_samples(static_cast<size_t>(n_cycles));
@@ -704,6 +696,7 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
       rep.patches = static_cast<int>(l->patches.size());
       rep.irregular_vertices = l->irregular_vertices;
       rep.matching_cost = l->matching_cost;
+      rep.fallback_layout = l->fallback;
       irregular += l->irregular_vertices;
     } else if (holes.is_hole[static_cast<size_t>(c)]) {
       rep.segments = 0;  // surfaced with its outer cycle, which reports the bridged layout

@@ -38,6 +38,9 @@ struct CycleReport {
   /// no patches and `problem` says why (docs/design/networks.md, partial results).
   bool surfaced = true;
   std::string problem;
+  /// The thesis' layout failed or folded and a fallback layout was used (one patch on the
+  /// four sharpest corners, or midpoint subdivision; core/quad/cycle_layout.h).
+  bool fallback_layout = false;
 };
 
 /// The welded quad mesh of the whole network plus its coarse layout.

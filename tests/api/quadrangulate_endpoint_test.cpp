@@ -57,6 +57,31 @@ TEST(QuadrangulateEndpoint, SameRequestSameBytesExceptSolveTime) {
   EXPECT_EQ(strip(a), strip(b));
 }
 
+TEST(QuadrangulateEndpoint, FallbackLayoutIsReported) {
+  // A four-pointed star as one closed curve: the thesis' layout folds, so the cycle is one
+  // patch on its four tips and says so; the square does not carry the key at all.
+  const double pts[8][2] = {{0, -1}, {0.3, -0.3}, {1, 0}, {0.3, 0.3}, {0, 1}, {-0.3, 0.3}, {-1, 0}, {-0.3, -0.3}};
+  std::string points;
+  for (int k = 0; k <= 8; ++k) {
+    const double* a = pts[k % 8];
+    const double* b = pts[(k + 1) % 8];
+    for (int i = 0; i < (k == 8 ? 1 : 20); ++i) {
+      const double t = i / 20.0;
+      points += (points.empty() ? "[" : ",[") + std::to_string(a[0] + t * (b[0] - a[0])) + "," +
+                std::to_string(a[1] + t * (b[1] - a[1])) + ",0]";
+    }
+  }
+  const std::string body = R"({"curves":[{"id":"star","points":[)" + points +
+                           R"(]}],"cycles":[["star"]],"options":{"edge_length":0.05}})";
+  const auto j = nlohmann::json::parse(quadrangulate_endpoint(body, "application/json", {}).body);
+  ASSERT_EQ(j["cycles"].size(), 1u);
+  EXPECT_EQ(j["cycles"][0]["fallback_layout"], true);
+  EXPECT_EQ(j["cycles"][0]["patches"], 1);
+  EXPECT_EQ(j["cycles"][0]["segments"], 4);
+  const auto square = nlohmann::json::parse(quadrangulate_endpoint(square_request(true), "application/json", {}).body);
+  EXPECT_FALSE(square["cycles"][0].contains("fallback_layout"));
+}
+
 TEST(QuadrangulateEndpoint, ObjOutputKeepsQuads) {
   RequestContext ctx;
   ctx.format = OutputFormat::obj;

@@ -62,8 +62,9 @@ TEST_P(SketchedNetwork, QuadrangulatesWithValidQuads) {
 }
 
 // Closed networks: every curve bounds two cycles, the mesh is watertight. Open ones (dress,
-// iron) have rims; boat has 4 small faces with no stable matching (reported as unsurfaced,
-// never meshed with folded quads). Spaceship's 4 faces that folded mesh since long curve
+// iron) have rims; boat has 1 small face whose quads fold at the network's interval counts
+// (reported as unsurfaced, never meshed with folded quads; 3 of its former 4 take a fallback
+// layout, docs/design/quad_fallback.md). Spaceship's 4 faces that folded mesh since long curve
 // edges are densified (quadrangulate.cpp densify_curves).
 INSTANTIATE_TEST_SUITE_P(Shared, SketchedNetwork,
                          ::testing::Values(Expected{"box", 30, 0, true, 0},
@@ -71,7 +72,7 @@ INSTANTIATE_TEST_SUITE_P(Shared, SketchedNetwork,
                                            Expected{"spherecylinder", 16, 0, true, 0},
                                            Expected{"dress", 2, 0, true, 0},
                                            Expected{"iron", 29, 0, true, 0},
-                                           Expected{"boat", 55, 4, true, 0},
+                                           Expected{"boat", 55, 1, true, 0},
                                            Expected{"spaceship", 22, 0, true, 0}),
                          [](const auto& info) { return std::string(info.param.name); });
 

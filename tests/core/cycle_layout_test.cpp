@@ -8,6 +8,7 @@
 #include <numbers>
 #include <optional>
 
+#include "core/errors.h"
 #include "core/mesh/mesh_checks.h"
 #include "core/mesh/quad_quality.h"
 #include "cycle_mesh_checks.h"
@@ -44,6 +45,7 @@ struct Expect {
   int patches = -1;
   int irregular = -1;
   int segments = -1;
+  bool fallback = false;  ///< the layout is a fallback (CycleLayoutOptions::fallback)
 };
 
 /// Lays out and meshes `loop`, asserting the invariants every cycle must meet; returns the
@@ -55,6 +57,7 @@ CycleLayout check(const Polyline3& loop, const Expect& e, const Surface* surface
   if (e.patches >= 0) EXPECT_EQ(static_cast<int>(l.patches.size()), e.patches);
   if (e.irregular >= 0) EXPECT_EQ(l.irregular_vertices, e.irregular);
   if (e.segments >= 0) EXPECT_EQ(l.segments(), e.segments);
+  EXPECT_EQ(l.fallback, e.fallback);
   double size = 0;
   for (const Vec3& p : loop) size = std::max(size, p.norm());
   const PolyMesh mesh = mesh_cycle_layout(l, chord_intervals(l, 0.05 * size));
@@ -175,6 +178,39 @@ TEST(CycleLayout, HalfDiskSmoothSplitsMergeIntoOnePatch) {
   EXPECT_EQ(plain.patches.size(), 2u);
   EXPECT_EQ(plain.segments(), 6);
   EXPECT_GT(merged.min_scaled_jacobian, plain.min_scaled_jacobian + 0.1);
+}
+
+/// Quads of the thesis' own layout of `loop` (fallback off) that fold, or -1 when it finds none.
+int thesis_layout_folds(const Polyline3& loop) {
+  CycleLayoutOptions o;
+  o.fallback = false;
+  try {
+    const CycleLayout l = cycle_layout(loop, {}, o, Deadline::never());
+    const PolyMesh mesh = mesh_cycle_layout(l, chord_intervals(l, l.boundary.diameter() / 40));
+    const std::vector<char> f = folded_faces(mesh, std::vector<int>(mesh.faces.size(), 0));
+    return static_cast<int>(std::count(f.begin(), f.end(), 1));
+  } catch (const Unsolvable&) {
+    return -1;
+  }
+}
+
+TEST(CycleLayout, FallbackMeshesWhatTheThesisLayoutFolds) {
+  // Where the thesis' matching folds, the fallback takes one patch on the four sharpest
+  // corners, or midpoint subdivision, whichever does not fold (docs/design/quad_fallback.md).
+  // A thin kite: the designer's single patch.
+  const Polyline3 kite = polygon2({{0, 0}, {3, 0.2}, {0, 0.4}, {-0.3, 0.2}});
+  EXPECT_GT(thesis_layout_folds(kite), 0);
+  check(kite, {1, 0, 4, true});
+  // A narrow right triangle (12:1): the thesis pairs it as one patch with a 180 deg corner
+  // (scaled Jacobian 0); the fallback halves its sides like the thesis' regular triangle.
+  const Polyline3 narrow = polygon2({{0, 0}, {6, 0}, {0, 0.5}});
+  EXPECT_GT(thesis_layout_folds(narrow), 0);
+  check(narrow, {3, 1, 6, true});
+  // A four-pointed star: its tips are the sharpest corners, one patch with concave sides.
+  const Polyline3 star = polygon2({{0, -1}, {0.3, -0.3}, {1, 0}, {0.3, 0.3}, {0, 1}, {-0.3, 0.3}, {-1, 0}, {-0.3, -0.3}});
+  EXPECT_GT(thesis_layout_folds(star), 0);
+  const CycleLayout l = check(star, {1, 0, 4, true});
+  EXPECT_NEAR(l.min_scaled_jacobian, 1.0, 1e-9);  // the tips form a square
 }
 
 TEST(CycleLayout, SnappedBreaksLieOnInputSamples) {
