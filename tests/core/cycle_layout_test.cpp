@@ -54,9 +54,15 @@ struct Expect {
 CycleLayout check(const Polyline3& loop, const Expect& e, const Surface* surface = nullptr,
                   double bound = 0) {
   const CycleLayout l = cycle_layout(loop, {}, {}, Deadline::never());
-  if (e.patches >= 0) EXPECT_EQ(static_cast<int>(l.patches.size()), e.patches);
-  if (e.irregular >= 0) EXPECT_EQ(l.irregular_vertices, e.irregular);
-  if (e.segments >= 0) EXPECT_EQ(l.segments(), e.segments);
+  if (e.patches >= 0) {
+    EXPECT_EQ(static_cast<int>(l.patches.size()), e.patches);
+  }
+  if (e.irregular >= 0) {
+    EXPECT_EQ(l.irregular_vertices, e.irregular);
+  }
+  if (e.segments >= 0) {
+    EXPECT_EQ(l.segments(), e.segments);
+  }
   EXPECT_EQ(l.fallback, e.fallback);
   double size = 0;
   for (const Vec3& p : loop) size = std::max(size, p.norm());
