@@ -119,6 +119,19 @@ std::vector<Vec2> flat_polygon(const Polyline3& p, const PlaneFrame& flat) {
   return out;
 }
 
+/// Distance from x to the closed polyline p.
+double distance_to_polyline(const Vec3& x, const Polyline3& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < p.size(); ++k) {
+    const Vec3& a = p[k];
+    const Vec3& b = p[(k + 1) % p.size()];
+    const double l2 = (b - a).squaredNorm();
+    const double t = l2 > 0 ? std::clamp((x - a).dot(b - a) / l2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * (b - a) - x).norm());
+  }
+  return best;
+}
+
 /// True when x lies within `tol` of the closed polyline p.
 bool near_polyline(const Vec3& x, const Polyline3& p, double tol) {
   for (size_t k = 0; k < p.size(); ++k) {
@@ -280,19 +293,27 @@ std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> hole_awa
 /// without corners arbitrary breaks (curvature maximum, half-way round). For a hole that is
 /// not where its breaks belong: the face round it is a ring of patches, each joining an outer
 /// segment to the hole piece facing it, so the hole's breaks must be the images of the outer
-/// loop's corners. Each corner of `outer` is carried to the hole sample at the same polar
-/// angle about the hole's area centroid (rays from the centre of a star-shaped hole meet
-/// neither each other nor the hole again). Returned: the pieces of `loop` (a bridged cycle,
-/// sample ranges walked forward) between those images and the bridge ends, each to be one
-/// locked segment. Holes with corners keep their own; an outer loop with fewer than 3
-/// corners has none to give (an annulus keeps thesis 3.2.1's breaks). Deterministic.
+/// loop's breaks (thesis 3.2.1's initial segmentation of `outer`: its corners, or the cuts of
+/// a cornerless loop). Each is carried to the hole sample at the same polar angle about the
+/// hole's area centroid (rays from the centre of a star-shaped hole meet neither each other
+/// nor the hole again). With several holes each outer sample belongs to the cell of its
+/// nearest hole; only the breaks of a hole's cell are carried to it, and where the cell
+/// changes along the outer loop is a break too, carried to both holes (the face parts there
+/// between the two rings; the hole pieces between those images face each other). Returned,
+/// when some hole has no corners: the pieces of `loop` (a bridged cycle, sample ranges walked
+/// forward) of the outer loop between its breaks, and of every cornerless hole between the
+/// images, both cut at the bridge ends, each to be one locked segment. Holes with corners
+/// keep their own breaks; an outer loop with fewer than 3 breaks has none to give.
+/// Deterministic; O(samples x (outer + hole samples)).
 std::vector<std::array<int, 2>> radial_hole_segments(const Polyline3& loop, const Polyline3& outer,
                                                      const std::vector<Polyline3>& holes,
                                                      const CornerOptions& corners, double tol) {
   std::vector<std::array<int, 2>> out;
-  // The outer loop's breaks of thesis 3.2.1 (its corners, near-linear pieces), each on its
-  // nearest sample.
-  std::vector<int> oc;
+  std::vector<char> cornerless(holes.size(), 0);
+  for (size_t h = 0; h < holes.size(); ++h) cornerless[h] = find_corners(holes[h], {}, corners).samples.empty();
+  if (std::find(cornerless.begin(), cornerless.end(), 1) == cornerless.end()) return out;
+  // The outer loop's breaks of thesis 3.2.1, each on its nearest sample.
+  std::vector<int> breaks;
   {
     const ClosedCurve oc_curve = make_closed_curve(outer);
     SegmentationOptions so;
@@ -302,14 +323,67 @@ std::vector<std::array<int, 2>> radial_hole_segments(const Polyline3& loop, cons
       size_t best = 0;
       for (size_t k = 1; k < outer.size(); ++k)
         if ((outer[k] - x).squaredNorm() < (outer[best] - x).squaredNorm()) best = k;
-      oc.push_back(static_cast<int>(best));
+      breaks.push_back(static_cast<int>(best));
     }
   }
-  if (oc.size() < 3) return out;
-  const PlaneFrame flat(vector_area(outer));
+  if (breaks.size() < 3) return out;
+  // Cells of the holes along the outer loop; a break belongs to the cells on both its sides.
+  const size_t m = outer.size();
+  std::vector<int> cell(m, 0);
+  if (holes.size() > 1)
+    for (size_t k = 0; k < m; ++k) {
+      double best = std::numeric_limits<double>::infinity();
+      for (size_t h = 0; h < holes.size(); ++h) {
+        const double d = distance_to_polyline(outer[k], holes[h]);
+        if (d < best) { best = d; cell[k] = static_cast<int>(h); }
+      }
+    }
+  std::vector<std::array<int, 2>> owners;
+  for (int k : breaks) owners.push_back({cell[static_cast<size_t>(k)], cell[static_cast<size_t>(k)]});
+  for (size_t k = 0; k < m; ++k) {
+    const int before = cell[(k + m - 1) % m];
+    if (before != cell[k]) {
+      breaks.push_back(static_cast<int>(k));
+      owners.push_back({before, cell[k]});
+    }
+  }
   const int n = static_cast<int>(loop.size());
-  for (const Polyline3& hole : holes) {
-    if (!find_corners(hole, {}, corners).samples.empty()) continue;
+  auto matches = [&](const Vec3& x, const Polyline3& pts) {
+    for (const Vec3& p : pts)
+      if ((p - x).norm() <= tol) return true;
+    return false;
+  };
+  // Every maximal run of `loop` samples on `on` (runs end at bridge ends) cut where a sample
+  // is one of `cut_at`; a cut within two samples of one already made is dropped (no slivers).
+  auto lock_runs = [&](const Polyline3& on, const Polyline3& cut_at) {
+    std::vector<char> along(static_cast<size_t>(n)), cut(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) {
+      along[static_cast<size_t>(k)] = matches(loop[static_cast<size_t>(k)], on);
+      cut[static_cast<size_t>(k)] = matches(loop[static_cast<size_t>(k)], cut_at);
+    }
+    int start = 0;
+    while (start < n && along[static_cast<size_t>(start)]) ++start;
+    if (start == n) return;
+    for (int s = 0; s < n; ++s) {
+      const int k0 = (start + s) % n;
+      if (along[static_cast<size_t>(k0)] || !along[static_cast<size_t>((k0 + 1) % n)]) continue;
+      std::vector<int> run;
+      for (int k = (k0 + 1) % n; along[static_cast<size_t>(k)] && static_cast<int>(run.size()) < n; k = (k + 1) % n)
+        run.push_back(k);
+      std::vector<size_t> cuts = {0};
+      for (size_t r = 1; r + 1 < run.size(); ++r)
+        if (cut[static_cast<size_t>(run[r])] && r >= cuts.back() + 3 && r + 3 < run.size()) cuts.push_back(r);
+      cuts.push_back(run.size() - 1);
+      for (size_t k = 0; k + 1 < cuts.size(); ++k) out.push_back({run[cuts[k]], run[cuts[k + 1]]});
+    }
+  };
+  Polyline3 break_points;
+  for (int k : breaks) break_points.push_back(outer[static_cast<size_t>(k)]);
+  lock_runs(outer, break_points);
+  const PlaneFrame flat(vector_area(outer));
+  for (size_t hi = 0; hi < holes.size(); ++hi) {
+    if (!cornerless[hi]) continue;
+    const Polyline3& hole = holes[hi];
     const std::vector<Vec2> h = flat_polygon(hole, flat);
     // Area centroid of the hole.
     double a = 0;
@@ -323,9 +397,10 @@ std::vector<std::array<int, 2>> radial_hole_segments(const Polyline3& loop, cons
     }
     if (!(std::abs(a) > 0)) continue;
     c /= 3 * a;
-    std::vector<Vec3> images;
-    for (int k : oc) {
-      const Vec2 d = flat(outer[static_cast<size_t>(k)]) - c;
+    Polyline3 images;
+    for (size_t b = 0; b < breaks.size(); ++b) {
+      if (owners[b][0] != static_cast<int>(hi) && owners[b][1] != static_cast<int>(hi)) continue;
+      const Vec2 d = flat(outer[static_cast<size_t>(breaks[b])]) - c;
       const double want = std::atan2(d.y(), d.x());
       size_t best = 0;
       double err = std::numeric_limits<double>::infinity();
@@ -337,39 +412,7 @@ std::vector<std::array<int, 2>> radial_hole_segments(const Polyline3& loop, cons
       }
       images.push_back(hole[best]);
     }
-    auto matches = [&](const Vec3& x, const Polyline3& pts) {
-      for (const Vec3& p : pts)
-        if ((p - x).norm() <= tol) return true;
-      return false;
-    };
-    Polyline3 corner_points;
-    for (int k : oc) corner_points.push_back(outer[static_cast<size_t>(k)]);
-    for (int pass = 0; pass < 2; ++pass) {
-    const Polyline3& on = pass == 0 ? hole : outer;
-    const Polyline3& cut_at = pass == 0 ? images : corner_points;
-    std::vector<char> on_hole(static_cast<size_t>(n)), image(static_cast<size_t>(n));
-    for (int k = 0; k < n; ++k) {
-      on_hole[static_cast<size_t>(k)] = matches(loop[static_cast<size_t>(k)], on);
-      image[static_cast<size_t>(k)] = matches(loop[static_cast<size_t>(k)], cut_at);
-    }
-    int start = 0;
-    while (start < n && on_hole[static_cast<size_t>(start)]) ++start;
-    if (start == n) continue;
-    // Every maximal run of hole samples (it ends at bridge ends) cut at the images; an image
-    // within two samples of a cut already made is dropped (no sliver segments).
-    for (int s = 0; s < n; ++s) {
-      const int k0 = (start + s) % n;
-      if (on_hole[static_cast<size_t>(k0)] || !on_hole[static_cast<size_t>((k0 + 1) % n)]) continue;
-      std::vector<int> run;
-      for (int k = (k0 + 1) % n; on_hole[static_cast<size_t>(k)] && static_cast<int>(run.size()) < n; k = (k + 1) % n)
-        run.push_back(k);
-      std::vector<size_t> cuts = {0};
-      for (size_t r = 1; r + 1 < run.size(); ++r)
-        if (image[static_cast<size_t>(run[r])] && r >= cuts.back() + 3 && r + 3 < run.size()) cuts.push_back(r);
-      cuts.push_back(run.size() - 1);
-      for (size_t k = 0; k + 1 < cuts.size(); ++k) out.push_back({run[cuts[k]], run[cuts[k + 1]]});
-    }
-    }
+    lock_runs(hole, images);
   }
   return out;
 }

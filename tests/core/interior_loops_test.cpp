@@ -224,6 +224,9 @@ const std::map<std::string, Designed>& designed() {
       // other are one chord crossing both rings; ring 1 crosses hole 1's 5 chords, ring 2
       // hole 2's: 10 patches, no interior vertex, pairs: 8 outer-hole, 1 hole-hole.
       {"two_holes", {22, 10, 0, 8, 1, 0.43}},
+      // Two circles: the same rings, the long sides cut where the nearest hole changes (the
+      // cells' common points) and each circle cut at the images of its cell's 4 corners.
+      {"two_circles", {22, 10, 0, 8, 1, 0.58}},
   };
   return d;
 }
@@ -330,7 +333,7 @@ TEST_P(HoledFace, MeshesWatertightUnfoldedAndWelded) {
 
 INSTANTIATE_TEST_SUITE_P(Shapes, HoledFace,
                          ::testing::Values("centred_square", "off_centre_square", "circle_in_square", "annulus", "letter_d",
-                                           "letter_o", "two_holes", "circle_in_rectangle", "ellipse_in_circle"),
+                                           "letter_o", "two_holes", "two_circles", "circle_in_rectangle", "ellipse_in_circle"),
                          [](const auto& info) { return std::string(info.param); });
 
 class RefusedHoledFace : public ::testing::TestWithParam<const char*> {};
@@ -350,7 +353,7 @@ TEST_P(RefusedHoledFace, IsUnsolvableNotFolded) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, RefusedHoledFace,
-                         ::testing::Values("letter_a", "two_circles", "three_holes"),
+                         ::testing::Values("letter_a", "three_holes"),
                          [](const auto& info) { return std::string(info.param); });
 
 // ---- faces with holes inside a curve network (CurveNetwork::holes, quadrangulate) --------
