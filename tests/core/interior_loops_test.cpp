@@ -178,6 +178,13 @@ std::map<std::string, Face> faces() {
   f["three_holes"] = tilted(polygon2({{0, 0}, {7, 0}, {7, 3}, {0, 3}}),
                             {polygon2({{1, 1}, {2, 1}, {2, 2}, {1, 2}}), polygon2({{3, 1}, {4, 1}, {4, 2}, {3, 2}}),
                              polygon2({{5, 1}, {6, 1}, {6, 2}, {5, 2}})});
+  f["three_circles"] = tilted(polygon2({{0, 0}, {7, 0}, {7, 3}, {0, 3}}), {ellipse(1.5, 1.5, 0.5, 0.5, 80),
+                                                                         ellipse(3.5, 1.5, 0.5, 0.5, 80),
+                                                                         ellipse(5.5, 1.5, 0.5, 0.5, 80)});
+  f["circle_and_square"] = tilted(polygon2({{0, 0}, {5, 0}, {5, 3}, {0, 3}}),
+                                  {ellipse(1.5, 1.5, 0.5, 0.5, 80), polygon2({{3, 1}, {4, 1}, {4, 2}, {3, 2}})});
+  f["two_holes_diagonal"] = tilted(polygon2({{0, 0}, {5, 0}, {5, 4}, {0, 4}}),
+                                   {polygon2({{1, 1}, {2, 1}, {2, 2}, {1, 2}}), polygon2({{3, 2}, {4, 2}, {4, 3}, {3, 3}})});
   return f;
 }
 
@@ -227,6 +234,13 @@ const std::map<std::string, Designed>& designed() {
       // Two circles: the same rings, the long sides cut where the nearest hole changes (the
       // cells' common points) and each circle cut at the images of its cell's 4 corners.
       {"two_circles", {22, 10, 0, 8, 1, 0.58}},
+      // A circle and a square side by side: the same two rings (the circle cut at its
+      // cell's corners, the square by its own).
+      {"circle_and_square", {22, 10, 0, 8, 1, 0.40}},
+      // Three circles in a row, three rings: outer 4 corners + 2 x 2 cell-change points
+      // + 3 bridge ends = 11; circles 3 x (4 + 1) = 15; bridge sides 6: 32. Patches 3 x 5;
+      // 13 chords, 2 between neighbouring circles, 11 outer-hole.
+      {"three_circles", {32, 15, 0, 11, 2, 0.53}},
   };
   return d;
 }
@@ -275,7 +289,7 @@ TEST_P(HoledFace, MeshesWatertightUnfoldedAndWelded) {
   EXPECT_EQ(std::count(folded.begin(), folded.end(), 1), 0);
   EXPECT_EQ(q.quads, static_cast<int>(m.faces.size()));
   // Quad count: between the face's area over h^2 and three times that (the chords take the
-  // longest curve they cross; measured for h = 0.1: 1800, 1920, 1800, 864, 860, 616, 3300, 2040, 2193).
+  // longest curve they cross; measured for h = 0.1: 1800, 1920, 1800, 864, 860, 616, 3300, 3584, 3561, 5202, 2040, 2193).
   EXPECT_GE(static_cast<double>(m.faces.size()), face.area / 0.01);
   EXPECT_LE(static_cast<double>(m.faces.size()), 3 * face.area / 0.01);
   // The bridge is a ring of the layout: its two sides are one pair.
@@ -333,13 +347,14 @@ TEST_P(HoledFace, MeshesWatertightUnfoldedAndWelded) {
 
 INSTANTIATE_TEST_SUITE_P(Shapes, HoledFace,
                          ::testing::Values("centred_square", "off_centre_square", "circle_in_square", "annulus", "letter_d",
-                                           "letter_o", "two_holes", "two_circles", "circle_in_rectangle", "ellipse_in_circle"),
+                                           "letter_o", "two_holes", "two_circles", "circle_and_square", "three_circles",
+                                           "circle_in_rectangle", "ellipse_in_circle"),
                          [](const auto& info) { return std::string(info.param); });
 
 class RefusedHoledFace : public ::testing::TestWithParam<const char*> {};
 
-// Known limitations (docs/design/quad_holes.md): the "A" and two circle holes fold, three
-// holes in a row find no perfect matching; the mesher says so (Unsolvable at /holes)
+// Known limitations (docs/design/quad_holes.md): the "A" and two square holes on a
+// diagonal fold, three square holes in a row find no perfect matching; the mesher says so (Unsolvable at /holes)
 // instead of returning overlapping quads.
 TEST_P(RefusedHoledFace, IsUnsolvableNotFolded) {
   const Face face = faces().at(GetParam());
@@ -353,7 +368,7 @@ TEST_P(RefusedHoledFace, IsUnsolvableNotFolded) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, RefusedHoledFace,
-                         ::testing::Values("letter_a", "three_holes"),
+                         ::testing::Values("letter_a", "three_holes", "two_holes_diagonal"),
                          [](const auto& info) { return std::string(info.param); });
 
 // ---- faces with holes inside a curve network (CurveNetwork::holes, quadrangulate) --------
