@@ -495,6 +495,41 @@ TEST(InteriorLoopsNetwork, TwoHolesMeshAsTwoRings) {
   std::cout << "network two holes: quads " << q.mesh.faces.size() << " min SJ " << q.min_scaled_jacobian << "\n";
 }
 
+// Two circle holes over the network path, each one closed curve: two rings as in
+// HoledFace/two_circles.
+TEST(InteriorLoopsNetwork, TwoCircleHolesMeshAsTwoRings) {
+  CurveNetwork net;
+  net.cycles.push_back(square_curves(net, "o", 0, 0, 5, 3));
+  for (double cx : {1.5, 3.5}) {
+    Polyline3 circle;
+    for (int k = 0; k <= 80; ++k) {
+      const double t = 2 * std::numbers::pi * (k % 80) / 80;
+      circle.push_back(Vec3(cx + 0.6 * std::cos(t), 1.5 + 0.6 * std::sin(t), 0));
+    }
+    net.curves.push_back({"hole", circle});
+    net.cycles.push_back({{static_cast<int>(net.curves.size()) - 1, false}});
+  }
+  net.holes = {{0, 1}, {0, 2}};
+  QuadrangulateOptions o;
+  o.edge_length = 0.1;
+  const Quadrangulation q = quadrangulate(net, o, Deadline::never());
+  const MeshCheck check = check_mesh(q.mesh);
+  std::vector<int> group(q.mesh.faces.size(), 0);
+  const std::vector<char> folded = folded_faces(q.mesh, group);
+  EXPECT_EQ(std::count(folded.begin(), folded.end(), 1), 0);
+  EXPECT_TRUE(q.watertight);
+  EXPECT_EQ(check.boundary_loops, 3);
+  ASSERT_EQ(q.cycles.size(), 3u);
+  EXPECT_EQ(q.cycles[0].segments, 22);
+  EXPECT_EQ(q.cycles[0].patches, 10);
+  double area = 0;
+  for (const auto& f : q.mesh.faces)
+    area += 0.5 * (q.mesh.vertices[f[2]] - q.mesh.vertices[f[0]]).cross(q.mesh.vertices[f[3]] - q.mesh.vertices[f[1]]).z();
+  const double polygon = 0.5 * 80 * 0.36 * std::sin(2 * std::numbers::pi / 80);  // each 80-gon hole
+  EXPECT_NEAR(area, 15.0 - 2 * polygon, 1e-3 * (15.0 - 2 * polygon));  // holes resampled by the mesh
+  std::cout << "network two circles: quads " << q.mesh.faces.size() << " min SJ " << q.min_scaled_jacobian << "\n";
+}
+
 TEST(InteriorLoopsNetwork, BadHolesAreInvalidInputAtTheirPointer) {
   CurveNetwork net;
   net.cycles.push_back(square_curves(net, "o", 0, 0, 3, 3));
