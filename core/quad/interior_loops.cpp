@@ -132,18 +132,6 @@ double distance_to_polyline(const Vec3& x, const Polyline3& p) {
   return best;
 }
 
-/// True when x lies within `tol` of the closed polyline p.
-bool near_polyline(const Vec3& x, const Polyline3& p, double tol) {
-  for (size_t k = 0; k < p.size(); ++k) {
-    const Vec3& a = p[k];
-    const Vec3& b = p[(k + 1) % p.size()];
-    const double l2 = (b - a).squaredNorm();
-    const double t = l2 > 0 ? std::clamp((x - a).dot(b - a) / l2, 0.0, 1.0) : 0.0;
-    if ((a + t * (b - a) - x).norm() <= tol) return true;
-  }
-  return false;
-}
-
 struct BridgeEnds { size_t p = 0, q = 0; double d2 = 0; };
 
 /// The shortest straight segment between the samples of segment bi of `loop` (bridge
@@ -270,7 +258,7 @@ std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> hole_awa
       return p[p.size() / 2];
     };
     std::vector<char> on_outer(static_cast<size_t>(n), 0);
-    for (int k = 0; k < n; ++k) on_outer[static_cast<size_t>(k)] = near_polyline(middle(k), outer, 1e3 * tolerance);
+    for (int k = 0; k < n; ++k) on_outer[static_cast<size_t>(k)] = distance_to_polyline(middle(k), outer) <= 1e3 * tolerance;
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) {
         if (pinned[static_cast<size_t>(i)] || pinned[static_cast<size_t>(j)]) continue;
