@@ -358,6 +358,7 @@ std::vector<std::array<int, 2>> radial_hole_segments(const Polyline3& loop, cons
       std::vector<int> run;
       for (int k = (k0 + 1) % n; along[static_cast<size_t>(k)] && static_cast<int>(run.size()) < n; k = (k + 1) % n)
         run.push_back(k);
+      if (run.size() < 2) continue;  // a lone sample: no piece to lock
       std::vector<size_t> cuts = {0};
       for (size_t r = 1; r + 1 < run.size(); ++r)
         if (cut[static_cast<size_t>(run[r])] && r >= cuts.back() + 3 && r + 3 < run.size()) cuts.push_back(r);
