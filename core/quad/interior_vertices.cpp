@@ -56,15 +56,45 @@ Vec3 q_gradient(const Monomials& q, const Vec3& y) {
               2 * q[2] * y.z() + q[4] * y.x() + q[5] * y.y() + q[8]);
 }
 
-/// Largest first-order distance |Q| / |grad Q| of the samples `ys` from Q = 0.
-double max_residual(const Monomials& q, const std::vector<Vec3>& ys) {
-  double worst = 0;
+struct Residuals {
+  double max = 0;  ///< largest first-order distance |Q| / |grad Q| of the samples from Q = 0
+  double rms = 0;  ///< root mean square of the same
+};
+
+Residuals residuals(const Monomials& q, const std::vector<Vec3>& ys) {
+  Residuals r;
   for (const Vec3& y : ys) {
     const double g = q_gradient(q, y).norm();
     const double v = std::abs(q_value(q, y));
-    worst = std::max(worst, g > 0 ? v / g : (v > 0 ? 1e300 : 0.0));
+    const double d = g > 0 ? v / g : (v > 0 ? 1e300 : 0.0);
+    r.max = std::max(r.max, d);
+    r.rms += d * d;
   }
-  return worst;
+  r.rms = std::sqrt(r.rms / static_cast<double>(ys.size()));
+  return r;
+}
+
+/// Right singular vectors of the weighted monomial matrix (rows w_k m(y_k)), smallest last.
+/// Reduced by QR to its 10 x 10 triangle first (same singular vectors, without squaring the
+/// condition number as the normal equations would).
+Eigen::Matrix<double, 10, 10> smallest_singular_vectors(const std::vector<Vec3>& ys, const std::vector<double>& w) {
+  Eigen::MatrixXd D(static_cast<Eigen::Index>(ys.size()), 10);
+  for (size_t k = 0; k < ys.size(); ++k) D.row(static_cast<Eigen::Index>(k)) = w[k] * monomials(ys[k]).transpose();
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(D);
+  const Eigen::Matrix<double, 10, 10> R = qr.matrixQR().topRows(10).triangularView<Eigen::Upper>();
+  const Eigen::JacobiSVD<Eigen::Matrix<double, 10, 10>> svd(R, Eigen::ComputeFullV);
+  return svd.matrixV();
+}
+
+/// RMS distance of centred samples from their least-squares plane.
+double plane_rms(const std::vector<Vec3>& ys) {
+  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+  Vec3 m = Vec3::Zero();
+  for (const Vec3& y : ys) m += y;
+  m /= static_cast<double>(ys.size());
+  for (const Vec3& y : ys) c += (y - m) * (y - m).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c);
+  return std::sqrt(std::max(eig.eigenvalues()[0], 0.0) / static_cast<double>(ys.size()));
 }
 
 }  // namespace
@@ -85,20 +115,47 @@ BoundaryQuadric boundary_quadric(const std::vector<Polyline3>& curves, const Int
   if (!(r > 0)) return out;
   out.radius = r;
   for (Vec3& y : ys) y = (y - out.centre) / r;
-  // Monomial matrix, reduced by QR to its 10 x 10 triangle (same singular vectors, without
-  // squaring the condition number as the normal equations would).
-  Eigen::MatrixXd D(static_cast<Eigen::Index>(ys.size()), 10);
-  for (size_t k = 0; k < ys.size(); ++k) D.row(static_cast<Eigen::Index>(k)) = monomials(ys[k]).transpose();
-  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(D);
-  const Eigen::Matrix<double, 10, 10> R = qr.matrixQR().topRows(10).triangularView<Eigen::Upper>();
-  const Eigen::JacobiSVD<Eigen::Matrix<double, 10, 10>> svd(R, Eigen::ComputeFullV);
-  out.q = svd.matrixV().col(9);
-  out.residual = max_residual(out.q, ys);
-  out.runner_up = max_residual(svd.matrixV().col(8), ys);
+  const Eigen::Matrix<double, 10, 10> V = smallest_singular_vectors(ys, std::vector<double>(ys.size(), 1.0));
+  out.q = V.col(9);
+  Residuals best = residuals(out.q, ys), next = residuals(V.col(8), ys);
+  out.residual = best.max;
+  out.rms = best.rms;
+  out.runner_up = next.max;
+  out.runner_up_rms = next.rms;
+  out.plane_rms = plane_rms(ys);
   // Quadrics q + e q8 still fit within the residual for |e| up to about residual / runner_up:
   // that is how far (in radii) the data leaves the surface open. 1e-12: the rounding floor.
-  out.found = out.residual <= options.quadric_tolerance &&
+  out.exact = out.residual <= options.quadric_tolerance &&
               std::max(out.residual, 1e-12) <= options.quadric_uncertainty * out.runner_up;
+  out.found = out.exact;
+  if (out.exact || options.quadric_noise_ratio <= 0) return out;
+  // Sketched boundaries. The algebraic fit favours quadrics whose gradient is small on the
+  // samples (|Q| is small there without the distance being small); reweighting each sample
+  // by 1 / |grad Q| of the previous fit minimises the first-order distances instead.
+  Eigen::Matrix<double, 10, 10> W = V;
+  for (int it = 0; it < options.quadric_reweightings; ++it) {
+    std::vector<double> g(ys.size());
+    double mean = 0;
+    for (size_t k = 0; k < ys.size(); ++k) mean += g[k] = q_gradient(W.col(9), ys[k]).norm();
+    mean /= static_cast<double>(ys.size());
+    if (!(mean > 0)) break;
+    for (double& x : g) x = 1 / std::max(x, 1e-3 * mean);
+    W = smallest_singular_vectors(ys, g);
+  }
+  const Residuals wbest = residuals(W.col(9), ys), wnext = residuals(W.col(8), ys);
+  // Accepted when it explains the boundary's departure from its plane up to noise (rms
+  // against plane_rms), no sample is far off it, and it is well determined (the best
+  // quadric orthogonal to it is much farther: rms against runner_up_rms).
+  const bool approximate = std::max(wbest.rms, 1e-12) <= options.quadric_noise_ratio * out.plane_rms &&
+                           wbest.max <= options.quadric_noise_tolerance &&
+                           std::max(wbest.rms, 1e-12) <= options.quadric_noise_uncertainty * wnext.rms;
+  if (!approximate) return out;
+  out.q = W.col(9);
+  out.residual = wbest.max;
+  out.rms = wbest.rms;
+  out.runner_up = wnext.max;
+  out.runner_up_rms = wnext.rms;
+  out.found = true;
   return out;
 }
 
@@ -275,27 +332,55 @@ InteriorGeometry interior_geometry(const PolychordLayout& layout, const std::vec
   if (!options.follow_boundary_quadric || !has_interior) return thesis();
   const BoundaryQuadric quadric = boundary_quadric(segment_curves, options);
   if (!quadric.found) return thesis();
+  const std::vector<Polyline3> thesis_curves =
+      quadric.exact ? std::vector<Polyline3>{} : interior_edge_curves(layout, vertices, segment_curves, samples);
   std::vector<Vec3> x = vertices;
   for (int v = layout.segments; v < layout.vertices; ++v) {
     const auto p = project_to_quadric(quadric, x[static_cast<size_t>(v)], options.quadric_max_move);
     if (!p) return thesis();
     x[static_cast<size_t>(v)] = *p;
   }
+  // A sketched boundary is off its least-squares quadric by its noise: a curve ending at
+  // a corner takes the corner's offset from the quadric, fading out along the curve, so
+  // that it meets the corner without a kink (exact fits: offsets at the rounding level).
+  std::vector<Vec3> off(static_cast<size_t>(layout.vertices), Vec3::Zero());
+  for (int v = 0; v < layout.segments; ++v) {
+    const auto p = project_to_quadric(quadric, x[static_cast<size_t>(v)], options.quadric_max_move);
+    if (!p) return thesis();
+    off[static_cast<size_t>(v)] = x[static_cast<size_t>(v)] - *p;
+  }
   std::vector<Polyline3> curves = interior_edge_curves(layout, x, segment_curves, samples);
   for (size_t e = 0; e < layout.edges.size(); ++e) {
     const auto& ed = layout.edges[e];
     if (ed.segment >= 0) continue;
     Polyline3& c = curves[e];
+    const Vec3 a = off[static_cast<size_t>(ed.from)], b = off[static_cast<size_t>(ed.to)];
     for (size_t k = 1; k + 1 < c.size(); ++k) {
       const auto p = project_to_quadric(quadric, c[k], options.quadric_max_move);
       if (!p) return thesis();
-      c[k] = *p;
+      const double t = double(k) / double(c.size() - 1);
+      c[k] = *p + (1 - t) * a + t * b;
     }
     c.front() = x[static_cast<size_t>(ed.from)];
     c.back() = x[static_cast<size_t>(ed.to)];
   }
-  if (!layout.quads.empty() && layout_quality(layout, vertices).min > 0 && !(layout_quality(layout, x).min > 0))
-    return thesis();
+  // A correction no larger than the boundary's own scatter about the quadric cannot be
+  // told from noise: an approximate fit must move some interior point farther than that.
+  if (!quadric.exact) {
+    double moved = 0;
+    for (int v = layout.segments; v < layout.vertices; ++v)
+      moved = std::max(moved, (x[static_cast<size_t>(v)] - vertices[static_cast<size_t>(v)]).norm());
+    for (size_t e = 0; e < layout.edges.size(); ++e)
+      if (layout.edges[e].segment < 0)
+        for (size_t k = 0; k < curves[e].size(); ++k) moved = std::max(moved, (curves[e][k] - thesis_curves[e][k]).norm());
+    if (!(moved > options.quadric_noise_significance * quadric.residual * quadric.radius)) return thesis();
+  }
+  if (!layout.quads.empty()) {
+    const double before = layout_quality(layout, vertices).min, after = layout_quality(layout, x).min;
+    if (before > 0 && !(after > 0)) return thesis();
+    // An approximate fit must also keep most of the coarse layout's quality.
+    if (!quadric.exact && after < options.quadric_noise_quality * before) return thesis();
+  }
   out.vertices = std::move(x);
   out.curves = std::move(curves);
   out.on_quadric = true;

@@ -28,6 +28,23 @@ struct InteriorVertexOptions {
   /// is not near the boundary's surface: the quadric is then not used (ours; a cap's
   /// height over its boundary's plane stays below its radius up to a hemisphere).
   double quadric_max_move = 1.0;
+  /// Sketched boundaries (ours): a least-squares quadric is also used when its RMS
+  /// distance from the samples is at most this fraction of their RMS distance from their
+  /// best-fit plane (it explains the boundary's curvature up to noise), ...
+  double quadric_noise_ratio = 0.1;
+  /// ... no sample is farther from it than this many radii, ...
+  double quadric_noise_tolerance = 0.02;
+  /// ... and the best quadric orthogonal to it is much farther (RMS ratio at most this).
+  double quadric_noise_uncertainty = 0.1;
+  /// Gradient-weighted refits of the least-squares quadric (ours; 0: the algebraic fit).
+  int quadric_reweightings = 4;
+  /// An approximate fit is used only when it moves some interior point more than this
+  /// many times its largest boundary residual (ours: a smaller correction is within noise).
+  double quadric_noise_significance = 3.0;
+  /// ... and when the coarse layout's min scaled Jacobian keeps at least this fraction of
+  /// the thesis' (ours: a fit that only approximates the boundary must not trade the
+  /// layout's shape for height).
+  double quadric_noise_quality = 0.5;
 };
 
 /// Positions of all layout vertices: the first `layout.segments` are `boundary` (the
@@ -56,19 +73,26 @@ std::vector<Polyline3> interior_edge_curves(const PolychordLayout& layout,
 /// Spheres, cylinders, cones, hyperbolic paraboloids (bilinear patches, saddles) and other
 /// quadrics are reproduced exactly.
 struct BoundaryQuadric {
-  bool found = false;        ///< the samples lie on one quadric only (see the options)
+  bool found = false;        ///< the samples lie on, or up to noise near, one quadric only
   Eigen::Matrix<double, 10, 1> q = Eigen::Matrix<double, 10, 1>::Zero();
   Vec3 centre = Vec3::Zero();
   double radius = 1;         ///< largest distance of a sample from `centre`
   double residual = 0;       ///< largest first-order distance |Q| / |grad Q| of a sample, / radius
   double runner_up = 0;      ///< the same for the best quadric orthogonal to q
+  double rms = 0;            ///< root mean square first-order distance of the samples, / radius
+  double runner_up_rms = 0;  ///< the same for the best quadric orthogonal to q
+  double plane_rms = 0;      ///< RMS distance of the samples from their best-fit plane, / radius
+  bool exact = false;        ///< found by the exact test (quadric_tolerance, quadric_uncertainty)
   double value(const Vec3& x) const;
   Vec3 gradient(const Vec3& x) const;  ///< of Q in y coordinates
 };
 
 /// Algebraic least-squares quadric through all samples of `curves` (the smallest right
-/// singular vector of the samples' monomial matrix), with the acceptance of
-/// `options.quadric_tolerance` / `quadric_uniqueness`. Ours, beyond thesis 3.2.2.
+/// singular vector of the samples' monomial matrix). Found exactly when it passes
+/// `quadric_tolerance` / `quadric_uncertainty`; otherwise refitted with gradient weights
+/// (`quadric_reweightings`) and found approximately when it passes `quadric_noise_ratio`,
+/// `quadric_noise_tolerance` and `quadric_noise_uncertainty` (sketched boundaries; the
+/// fields then describe the refit). Ours, beyond thesis 3.2.2.
 BoundaryQuadric boundary_quadric(const std::vector<Polyline3>& curves, const InteriorVertexOptions& options);
 
 /// The point of the quadric reached from p by Newton steps along grad Q (a first-order
@@ -89,8 +113,12 @@ struct InteriorGeometry {
 /// eq. 3.1 keeps its place along the surface, the quadric gives its height), the
 /// isolines are built through the moved vertices and their samples are moved onto it too.
 /// Any point that does not reach the quadric, or a coarse quad whose scaled Jacobian drops
-/// to <= 0 where it was > 0, keeps the thesis geometry for the whole layout. Planar
-/// boundaries lie on many quadrics, so their geometry is exactly the thesis'.
+/// to <= 0 where it was > 0, keeps the thesis geometry for the whole layout. An
+/// approximate (noisy) fit is also refused when it moves no point more than
+/// `quadric_noise_significance` residuals or the coarse min scaled Jacobian falls below
+/// `quadric_noise_quality` of the thesis'; curves then take their corners' offsets from the
+/// quadric, fading along them. Planar boundaries lie on many quadrics, so their geometry
+/// is exactly the thesis'.
 InteriorGeometry interior_geometry(const PolychordLayout& layout, const std::vector<Vec3>& vertices,
                                    const std::vector<Polyline3>& segment_curves,
                                    const InteriorVertexOptions& options, int samples);
