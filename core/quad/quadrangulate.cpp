@@ -14,6 +14,7 @@
 #include "core/errors.h"
 #include "core/mesh/mesh_checks.h"
 #include "core/mesh/quad_quality.h"
+#include "core/mesh/untangle.h"
 #include "core/quad/coons_patch.h"
 #include "core/quad/corners.h"
 #include "core/quad/cycle_boundary.h"
@@ -548,6 +549,7 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
     // Every span sampled once: vertex ids and arc-length fractions from node[0] to node[1].
     std::vector<std::vector<int>> span_ids(graph.spans.size());
     std::vector<std::vector<double>> span_t(graph.spans.size());
+    std::vector<char> on_curve;  // per mesh vertex: lies on an input curve
     for (size_t s = 0; s < graph.spans.size(); ++s) {
       deadline.check("meshing");
       const Span& sp = graph.spans[s];
@@ -562,6 +564,10 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
       }
       span_ids[s].push_back(sp.node[1]);
       span_t[s].push_back(1.0);
+      if (sp.curve >= 0) {  // samples of input curves: fixed for untangle_folds below
+        on_curve.resize(mesh.vertices.size(), 0);
+        for (int v : span_ids[s]) on_curve[static_cast<size_t>(v)] = 1;
+      }
     }
     std::vector<char> violated(constraints.size(), 0);
     for (int k : counts.violated) violated[static_cast<size_t>(k)] = 1;
@@ -614,6 +620,8 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
         }
         ids[coarse].push_back(last);
         par[coarse].push_back(1.0);
+        on_curve.resize(mesh.vertices.size(), 0);  // a resampled side stays on its curve
+        for (int v : ids[coarse]) on_curve[static_cast<size_t>(v)] = 1;
       }
       CoonsBoundary cb;
       for (size_t side = 0; side < 4; ++side) {
@@ -649,6 +657,16 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
       out.grid = {nu, nv};
       out.first_face = first_face;
       result.patches.push_back(out);
+    }
+
+    // Slightly folded quads (a dart at a patch corner of a coarse grid) are repaired by
+    // smoothing the free vertices near them; vertices on input curves stay where they are.
+    {
+      std::vector<int> face_cycle(mesh.faces.size(), -1);
+      for (const Patch& p : result.patches)
+        std::fill_n(face_cycle.begin() + p.first_face, p.grid[0] * p.grid[1], p.cycle);
+      on_curve.resize(mesh.vertices.size(), 0);
+      untangle_folds(mesh, on_curve, face_cycle);
     }
 
     // Drop vertices no face uses (span samples replaced by a resampled side), keeping order.

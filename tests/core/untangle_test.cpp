@@ -1,0 +1,87 @@
+#include "core/mesh/untangle.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/mesh/quad_quality.h"
+
+namespace sketchlift {
+namespace {
+
+/// An n x n grid of unit quads in the plane z = 0 starting at x = x0, counter-clockwise;
+/// vertex (i, j) is x0_index + j * (n + 1) + i.
+void add_grid(PolyMesh& mesh, int n, double x0) {
+  const int base = static_cast<int>(mesh.vertices.size());
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) mesh.vertices.emplace_back(x0 + i, j, 0);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = base + j * (n + 1) + i;
+      mesh.faces.push_back({a, a + 1, a + n + 2, a + n + 1});
+    }
+}
+
+/// Grid boundary vertices fixed, interior ones free.
+std::vector<char> boundary_fixed(const PolyMesh& mesh, int n, int grids) {
+  std::vector<char> fixed(mesh.vertices.size(), 0);
+  for (int g = 0; g < grids; ++g)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+        if (i == 0 || j == 0 || i == n || j == n) fixed[static_cast<size_t>(g * (n + 1) * (n + 1) + j * (n + 1) + i)] = 1;
+  return fixed;
+}
+
+TEST(Untangle, DisplacedVertexIsPulledBackAndTheBoundaryStays) {
+  PolyMesh mesh;
+  add_grid(mesh, 4, 0);
+  const std::vector<char> fixed = boundary_fixed(mesh, 4, 1);
+  const PolyMesh original = mesh;
+  mesh.vertices[6] = Vec3(2.6, 1.2, 0);  // vertex (1, 1) pushed past (2, 1): quads invert
+  const std::vector<int> group(mesh.faces.size(), 0);
+  const std::vector<char> folded = folded_faces(mesh, group);
+  ASSERT_GT(std::count(folded.begin(), folded.end(), 1), 0);
+  const UntangleResult r = untangle_folds(mesh, fixed, group);
+  EXPECT_GT(r.folded_before, 0);
+  EXPECT_EQ(r.folded_after, 0);
+  EXPECT_GT(r.moved, 0);
+  EXPECT_GT(quad_quality(mesh).min, 0.0);
+  for (size_t v = 0; v < mesh.vertices.size(); ++v)
+    if (fixed[v]) EXPECT_EQ(mesh.vertices[v], original.vertices[v]) << v;
+  // Smoothing a planar grid keeps it planar; the pushed vertex ends near its grid place.
+  for (const Vec3& p : mesh.vertices) EXPECT_EQ(p.z(), 0.0);
+  EXPECT_LT((mesh.vertices[6] - Vec3(1, 1, 0)).norm(), 0.2);
+}
+
+TEST(Untangle, UnfoldedMeshIsUntouched) {
+  PolyMesh mesh;
+  add_grid(mesh, 3, 0);
+  mesh.vertices[5] += Vec3(0.2, -0.1, 0);  // irregular but valid
+  const PolyMesh original = mesh;
+  const UntangleResult r = untangle_folds(mesh, boundary_fixed(mesh, 3, 1), std::vector<int>(mesh.faces.size(), 0));
+  EXPECT_EQ(r.folded_before, 0);
+  EXPECT_EQ(r.moved, 0);
+  EXPECT_EQ(mesh.vertices, original.vertices);
+}
+
+TEST(Untangle, EachGroupIsRepairedOrLeftAsItWas) {
+  // Group 0: a repairable fold. Group 1: a fold made by a fixed vertex, which nothing may move.
+  PolyMesh mesh;
+  add_grid(mesh, 3, 0);
+  add_grid(mesh, 3, 10);
+  std::vector<char> fixed = boundary_fixed(mesh, 3, 2);
+  std::vector<int> group(mesh.faces.size(), 0);
+  std::fill(group.begin() + 9, group.end(), 1);
+  mesh.vertices[5] = Vec3(2.7, 1.1, 0);        // group 0, interior vertex (1, 1)
+  mesh.vertices[16 + 1] = Vec3(11.5, 2.5, 0);  // group 1, boundary vertex (1, 0): fixed
+  const PolyMesh before = mesh;
+  const UntangleResult r = untangle_folds(mesh, fixed, group);
+  EXPECT_GT(r.folded_before, 0);
+  EXPECT_GT(r.folded_after, 0);
+  const std::vector<char> folded = folded_faces(mesh, group);
+  for (size_t f = 0; f < 9; ++f) EXPECT_EQ(folded[f], 0) << f;
+  for (size_t v = 16; v < mesh.vertices.size(); ++v) EXPECT_EQ(mesh.vertices[v], before.vertices[v]) << v;
+}
+
+}  // namespace
+}  // namespace sketchlift
