@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace sketchlift::quad {
@@ -86,6 +87,36 @@ Eigen::Matrix<double, 10, 10> smallest_singular_vectors(const std::vector<Vec3>&
   return svd.matrixV();
 }
 
+struct FamilyFit {
+  Monomials best, next;  ///< the smallest and second smallest weighted singular vectors
+};
+
+/// Least-squares quadric of the family q = B c (B: 10 x k, unit c), refitted `reweightings`
+/// times with each sample weighted by 1 / |grad Q| of the previous fit. The algebraic fit
+/// favours quadrics whose gradient is small on the samples (|Q| small without the distance
+/// being small); the weights make it minimise first-order distances instead.
+FamilyFit fit_family(const std::vector<Vec3>& ys, const Eigen::Matrix<double, 10, Eigen::Dynamic>& B, int reweightings) {
+  const Eigen::Index k = B.cols();
+  std::vector<double> w(ys.size(), 1.0);
+  FamilyFit f;
+  for (int it = 0; it <= reweightings; ++it) {
+    Eigen::MatrixXd D(static_cast<Eigen::Index>(ys.size()), k);
+    for (size_t j = 0; j < ys.size(); ++j)
+      D.row(static_cast<Eigen::Index>(j)) = w[j] * (monomials(ys[j]).transpose() * B);
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(D);
+    const Eigen::MatrixXd R = qr.matrixQR().topRows(k).triangularView<Eigen::Upper>();
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(R, Eigen::ComputeFullV);
+    f.best = (B * svd.matrixV().col(k - 1)).normalized();
+    f.next = (B * svd.matrixV().col(k - 2)).normalized();
+    double mean = 0;
+    for (size_t j = 0; j < ys.size(); ++j) mean += w[j] = q_gradient(f.best, ys[j]).norm();
+    mean /= static_cast<double>(ys.size());
+    if (!(mean > 0)) break;
+    for (double& x : w) x = 1 / std::max(x, 1e-3 * mean);
+  }
+  return f;
+}
+
 /// RMS distance of centred samples from their least-squares plane.
 double plane_rms(const std::vector<Vec3>& ys) {
   Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
@@ -129,33 +160,31 @@ BoundaryQuadric boundary_quadric(const std::vector<Polyline3>& curves, const Int
               std::max(out.residual, 1e-12) <= options.quadric_uncertainty * out.runner_up;
   out.found = out.exact;
   if (out.exact || options.quadric_noise_ratio <= 0) return out;
-  // Sketched boundaries. The algebraic fit favours quadrics whose gradient is small on the
-  // samples (|Q| is small there without the distance being small); reweighting each sample
-  // by 1 / |grad Q| of the previous fit minimises the first-order distances instead.
-  Eigen::Matrix<double, 10, 10> W = V;
-  for (int it = 0; it < options.quadric_reweightings; ++it) {
-    std::vector<double> g(ys.size());
-    double mean = 0;
-    for (size_t k = 0; k < ys.size(); ++k) mean += g[k] = q_gradient(W.col(9), ys[k]).norm();
-    mean /= static_cast<double>(ys.size());
-    if (!(mean > 0)) break;
-    for (double& x : g) x = 1 / std::max(x, 1e-3 * mean);
-    W = smallest_singular_vectors(ys, g);
+  // Sketched boundaries: general quadrics first, then spheres (4 coefficients fewer: a
+  // nearly planar piece leaves a general quadric undetermined but not its sphere).
+  Eigen::Matrix<double, 10, Eigen::Dynamic> sphere = Eigen::Matrix<double, 10, Eigen::Dynamic>::Zero(10, 5);
+  sphere(0, 0) = sphere(1, 0) = sphere(2, 0) = 1;
+  for (int k = 0; k < 4; ++k) sphere(6 + k, 1 + k) = 1;
+  const std::array<Eigen::Matrix<double, 10, Eigen::Dynamic>, 2> families{
+      Eigen::Matrix<double, 10, Eigen::Dynamic>(Eigen::Matrix<double, 10, 10>::Identity()), sphere};
+  for (const auto& family : families) {
+    const FamilyFit f = fit_family(ys, family, options.quadric_reweightings);
+    const Residuals wbest = residuals(f.best, ys), wnext = residuals(f.next, ys);
+    // Accepted when it explains the boundary's departure from its plane up to noise (rms
+    // against plane_rms), no sample is far off it, and it is well determined (the best
+    // quadric of the family orthogonal to it is much farther: rms against runner_up_rms).
+    const bool approximate = std::max(wbest.rms, 1e-12) <= options.quadric_noise_ratio * out.plane_rms &&
+                             wbest.max <= options.quadric_noise_tolerance &&
+                             std::max(wbest.rms, 1e-12) <= options.quadric_noise_uncertainty * wnext.rms;
+    if (!approximate) continue;
+    out.q = f.best;
+    out.residual = wbest.max;
+    out.rms = wbest.rms;
+    out.runner_up = wnext.max;
+    out.runner_up_rms = wnext.rms;
+    out.found = true;
+    return out;
   }
-  const Residuals wbest = residuals(W.col(9), ys), wnext = residuals(W.col(8), ys);
-  // Accepted when it explains the boundary's departure from its plane up to noise (rms
-  // against plane_rms), no sample is far off it, and it is well determined (the best
-  // quadric orthogonal to it is much farther: rms against runner_up_rms).
-  const bool approximate = std::max(wbest.rms, 1e-12) <= options.quadric_noise_ratio * out.plane_rms &&
-                           wbest.max <= options.quadric_noise_tolerance &&
-                           std::max(wbest.rms, 1e-12) <= options.quadric_noise_uncertainty * wnext.rms;
-  if (!approximate) return out;
-  out.q = W.col(9);
-  out.residual = wbest.max;
-  out.rms = wbest.rms;
-  out.runner_up = wnext.max;
-  out.runner_up_rms = wnext.rms;
-  out.found = true;
   return out;
 }
 

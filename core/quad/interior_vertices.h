@@ -90,9 +90,10 @@ struct BoundaryQuadric {
 /// Algebraic least-squares quadric through all samples of `curves` (the smallest right
 /// singular vector of the samples' monomial matrix). Found exactly when it passes
 /// `quadric_tolerance` / `quadric_uncertainty`; otherwise refitted with gradient weights
-/// (`quadric_reweightings`) and found approximately when it passes `quadric_noise_ratio`,
-/// `quadric_noise_tolerance` and `quadric_noise_uncertainty` (sketched boundaries; the
-/// fields then describe the refit). Ours, beyond thesis 3.2.2.
+/// (`quadric_reweightings`), among all quadrics and then among spheres, and found
+/// approximately when a refit passes `quadric_noise_ratio`, `quadric_noise_tolerance` and
+/// `quadric_noise_uncertainty` (sketched boundaries; the fields then describe that refit,
+/// runner-up within its family). Ours, beyond thesis 3.2.2.
 BoundaryQuadric boundary_quadric(const std::vector<Polyline3>& curves, const InteriorVertexOptions& options);
 
 /// The point of the quadric reached from p by Newton steps along grad Q (a first-order

@@ -433,20 +433,28 @@ TEST(NoisyBoundaries, BicubicTriangleTakesItsLeastSquaresQuadric) {
   }
 }
 
-TEST(NoisyBoundaries, NearlyPlanarSphereCapIsRefusedUnderNormalNoise) {
-  // The limit. The sphere hexagon's boundary departs from its plane by only 0.02 radii
-  // (RMS); noise-free another quadric is within 1.3e-3 radii of it (RMS), so normal noise
-  // of 1e-3 diameters (2e-3 radii) makes the quadric undetermined: the best fit is no
-  // better than the next one, and the thesis' geometry is kept.
+TEST(NoisyBoundaries, NearlyPlanarSphereCapTakesItsSphereUnderNormalNoise) {
+  // The sphere hexagon's boundary departs from its plane by only 0.02 radii (RMS);
+  // noise-free another quadric is within 1.3e-3 radii of it (RMS), so under normal noise of
+  // 1e-3 diameters (2e-3 radii) the general quadric is undetermined (its best fit no better
+  // than 0.1 x the next). The sphere family (4 coefficients fewer) is determined: the mesh
+  // is then the noise-free 1.8e-3 plus about twice the noise peak (1e-3) off, < 5e-3.
   for (unsigned seed : {1u, 2u}) {
     const Polyline3 loop = noisy_loop(kSphereHexagon.f, kSphereHexagon.domain, 0.01, 1e-3, 0, seed);
     InteriorVertexOptions wide;
     wide.quadric_noise_ratio = wide.quadric_noise_tolerance = wide.quadric_noise_uncertainty = 1e9;
-    const BoundaryQuadric q = boundary_quadric({loop}, wide);
-    EXPECT_GT(q.rms, InteriorVertexOptions{}.quadric_noise_uncertainty * q.runner_up_rms);
-    EXPECT_FALSE(boundary_quadric({loop}, InteriorVertexOptions{}).found);
+    const BoundaryQuadric general = boundary_quadric({loop}, wide);
+    EXPECT_GT(general.rms, InteriorVertexOptions{}.quadric_noise_uncertainty * general.runner_up_rms);
+    const BoundaryQuadric q = boundary_quadric({loop}, InteriorVertexOptions{});
+    ASSERT_TRUE(q.found);
+    EXPECT_NEAR(q.q[0], q.q[1], 1e-12);  // a sphere: equal squares, no mixed terms
+    EXPECT_EQ(q.q[3], 0.0);
     const NoisyRun r = run_noisy(kSphereHexagon.f, kSphereHexagon.domain, 1e-3, 0, seed, kSphereHexagon.name);
-    EXPECT_FALSE(r.took_quadric);
+    EXPECT_TRUE(r.took_quadric);
+    EXPECT_LT(r.fit_max, 5e-3);
+    EXPECT_GT(r.thesis_max, 0.13);
+    // The limit: at 5e-3 diameters the noise is half the plane deviation; nothing is used.
+    EXPECT_FALSE(run_noisy(kSphereHexagon.f, kSphereHexagon.domain, 5e-3, 0, seed, kSphereHexagon.name).took_quadric);
   }
 }
 
