@@ -135,6 +135,98 @@ std::vector<int> layout_boundary_samples(const CycleLayout& l, const CycleBounda
   return out;
 }
 
+/// Boundary sample of cycle boundary `b` on `curve` at its point `point`, found by walking
+/// from sample `from` (which is on that curve) towards it; -1 when the walk leaves the curve.
+int sample_on_curve(const CycleBoundary& b, int from, int curve, int point) {
+  const int m = static_cast<int>(b.points.size());
+  for (int dir : {1, -1}) {
+    for (int k = from, steps = 0; steps <= m; k = (k + dir + m) % m, ++steps) {
+      if (b.curve[static_cast<size_t>(k)] != curve) break;
+      if (b.curve_point[static_cast<size_t>(k)] == point) return k;
+    }
+  }
+  return -1;
+}
+
+/// Thesis 3.3, first stage: a segment break of one cycle that lies within `threshold` (arc
+/// length along the curve) of a break another cycle has on the same curve is moved onto that
+/// break, so the two cycles meet there instead of leaving a short span that ends in a
+/// T-junction. Curve ends and each cycle's real corners (`fixed`, boundary samples) never
+/// move, no break moves past another break of its own cycle or by more than a quarter of
+/// either of its segments (small faces keep their layout), and a break something moved onto
+/// stays. Returns per cycle the moved samples (old -> new); closest pairs first.
+std::vector<std::map<int, int>> merge_close_breaks(const CurveNetwork& net, const std::vector<CycleBoundary>& boundary,
+                                                   const std::vector<std::vector<int>>& breaks,
+                                                   const std::vector<std::vector<int>>& fixed, double threshold) {
+  struct Entry {
+    int point, cycle, sample;
+    bool fixed;
+    double room;  ///< a quarter of the shorter of its cycle's two segments at the break
+  };
+  const size_t n_cycles = boundary.size();
+  std::vector<std::vector<Entry>> on_curve(net.curves.size());
+  for (size_t c = 0; c < n_cycles; ++c) {
+    const CycleBoundary& b = boundary[c];
+    std::vector<int> own = breaks[c];
+    std::sort(own.begin(), own.end());
+    const size_t n = own.size();
+    for (size_t i = 0; i < n; ++i) {
+      const int k = own[i];
+      const int cv = b.curve[static_cast<size_t>(k)], p = b.curve_point[static_cast<size_t>(k)];
+      const int last = static_cast<int>(net.curves[static_cast<size_t>(cv)].points.size()) - 1;
+      const bool pinned = p == 0 || p == last || std::binary_search(fixed[c].begin(), fixed[c].end(), k);
+      auto along = [&](int from, int to) {  // boundary arc length from sample `from` forward to `to`
+        const double d = b.arc[static_cast<size_t>(to)] - b.arc[static_cast<size_t>(from)];
+        return d > 0 ? d : d + b.length;
+      };
+      const double room = n < 2 ? 0 : 0.25 * std::min(along(own[(i + n - 1) % n], k), along(k, own[(i + 1) % n]));
+      on_curve[static_cast<size_t>(cv)].push_back({p, static_cast<int>(c), k, pinned, room});
+    }
+  }
+  std::vector<std::map<int, int>> moved(n_cycles);
+  for (size_t cv = 0; cv < on_curve.size(); ++cv) {
+    std::vector<Entry>& es = on_curve[cv];
+    if (es.size() < 2) continue;
+    std::sort(es.begin(), es.end(), [](const Entry& a, const Entry& b) {
+      return a.point != b.point ? a.point < b.point : a.cycle < b.cycle;
+    });
+    const Polyline3& pts = net.curves[cv].points;
+    std::vector<double> arc(pts.size(), 0);
+    for (size_t k = 1; k < pts.size(); ++k) arc[k] = arc[k - 1] + (pts[k] - pts[k - 1]).norm();
+    // Candidate moves x -> y: y the nearest break of another cycle on either side.
+    struct Move {
+      double gap;
+      size_t x, y;
+    };
+    std::vector<Move> moves;
+    for (size_t x = 0; x < es.size(); ++x) {
+      if (es[x].fixed) continue;
+      for (int dir : {-1, 1}) {
+        for (long y = static_cast<long>(x) + dir; y >= 0 && y < static_cast<long>(es.size()); y += dir) {
+          const Entry& e = es[static_cast<size_t>(y)];
+          if (e.cycle == es[x].cycle) break;  // never past a break of its own cycle
+          if (e.point == es[x].point) continue;
+          const double gap = std::fabs(arc[static_cast<size_t>(e.point)] - arc[static_cast<size_t>(es[x].point)]);
+          if (gap <= threshold && gap <= es[x].room) moves.push_back({gap, x, static_cast<size_t>(y)});
+          break;
+        }
+      }
+    }
+    std::stable_sort(moves.begin(), moves.end(), [](const Move& a, const Move& b) { return a.gap < b.gap; });
+    std::vector<char> done(es.size(), 0), anchored(es.size(), 0);
+    for (const Move& mv : moves) {
+      if (done[mv.x] || anchored[mv.x] || done[mv.y]) continue;
+      const Entry& x = es[mv.x];
+      const int k = sample_on_curve(boundary[static_cast<size_t>(x.cycle)], x.sample, static_cast<int>(cv), es[mv.y].point);
+      if (k < 0) continue;
+      moved[static_cast<size_t>(x.cycle)][x.sample] = k;
+      done[mv.x] = 1;
+      anchored[mv.y] = 1;
+    }
+  }
+  return moved;
+}
+
 struct StageTimer {
   const QuadrangulateOptions& options;
   Clock::time_point start = Clock::now();
@@ -249,6 +341,7 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
 
   // ---- segmentation: corners, then breakpoints per curve ----------------------------------
   std::vector<std::vector<int>> corner_samples(static_cast<size_t>(n_cycles));
+  std::vector<std::vector<int>> real_corners(static_cast<size_t>(n_cycles));  // never merged (3.3)
   std::vector<std::optional<CycleLayout>> general(static_cast<size_t>(n_cycles));
   std::vector<std::optional<std::string>> unsurfaced(static_cast<size_t>(n_cycles));
   for (int c = 0; c < n_cycles; ++c) {
@@ -257,6 +350,7 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
     const CycleBoundary& b = boundary[static_cast<size_t>(c)];
     const Corners corners = find_corners(b.points, b.step_start, options.corners);
     corner_samples[static_cast<size_t>(c)] = corners.samples;
+    real_corners[static_cast<size_t>(c)] = corners.samples;
     if (corners.samples.size() != 4 || holes.has_holes[static_cast<size_t>(c)]) {
       // Not four-cornered: the general layouter (thesis 3.2, core/quad/cycle_layout.h);
       // its boundary vertices become this cycle's breakpoints.
@@ -300,6 +394,27 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
       for (size_t q = 1; q < pts.size(); ++q)
         if ((pts[q] - at).squaredNorm() < (pts[static_cast<size_t>(best)] - at).squaredNorm()) best = static_cast<int>(q);
       segment_samples[static_cast<size_t>(c)].push_back(best);
+    }
+  }
+
+  // Thesis 3.3: breaks of neighbouring cycles that nearly meet on a shared curve are merged.
+  std::vector<std::map<int, int>> merged_breaks(static_cast<size_t>(n_cycles));
+  if (options.break_merge_spacings > 0) {
+    std::vector<double> spacing;
+    for (const Curve& cv : net.curves)
+      for (size_t k = 1; k < cv.points.size(); ++k) spacing.push_back((cv.points[k] - cv.points[k - 1]).norm());
+    std::nth_element(spacing.begin(), spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2), spacing.end());
+    const double delta = spacing.empty() ? 0 : spacing[spacing.size() / 2];
+    std::vector<std::vector<int>> fixed = real_corners;
+    for (int c = 0; c < n_cycles; ++c)
+      if (holes.has_holes[static_cast<size_t>(c)]) fixed[static_cast<size_t>(c)] = corner_samples[static_cast<size_t>(c)];
+    for (auto& f : fixed) std::sort(f.begin(), f.end());
+    merged_breaks = merge_close_breaks(net, boundary, corner_samples, fixed, options.break_merge_spacings * delta);
+    for (int c = 0; c < n_cycles; ++c) {
+      const auto& moved = merged_breaks[static_cast<size_t>(c)];
+      for (auto* list : {&corner_samples[static_cast<size_t>(c)], &segment_samples[static_cast<size_t>(c)]})
+        for (int& k : *list)
+          if (const auto it = moved.find(k); it != moved.end()) k = it->second;
     }
   }
 
@@ -439,7 +554,9 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
       const auto& corners = corner_samples[static_cast<size_t>(c)];
       if (general[static_cast<size_t>(c)]) {
         const CycleLayout& l = *general[static_cast<size_t>(c)];
-        const std::vector<int> sample = layout_vertex_samples(l, b);
+        std::vector<int> sample = layout_vertex_samples(l, b);
+        for (int& k : sample)
+          if (const auto it = merged_breaks[static_cast<size_t>(c)].find(k); it != merged_breaks[static_cast<size_t>(c)].end()) k = it->second;
         std::vector<int> vnode(l.vertices.size(), -1);
         for (size_t v = 0; v < l.vertices.size(); ++v) {
           if (sample[v] >= 0) {

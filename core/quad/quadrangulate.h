@@ -24,13 +24,19 @@ struct QuadrangulateOptions {
   double join_tolerance = 1e-6;
   /// More quads than this is InvalidInput at "/options/edge_length" (before meshing).
   double max_quads = 4e6;
+  /// A segment break of one cycle this close to a break of its neighbour on a shared curve
+  /// (arc length, in median sample spacings delta of the network's curves) is moved onto it
+  /// (thesis 3.3: 5 delta; the thesis' delta is the minimum spacing, ours the median, which a
+  /// single doubled sample cannot drive to 0). 0 turns merging off.
+  double break_merge_spacings = 5;
 };
 
 /// Quadrangulates every cycle of `network` (cycles are found first when the list is empty)
 /// and welds the patches into one mesh: a vertex on a shared curve appears once.
-/// Thesis chapter 3. Supported here: cycles with exactly four corners (one discrete Coons
-/// patch each, interval counts assigned network-wide, section 3.3); any other cycle is
-/// Unsolvable at "/cycles/<i>". Throws InvalidInput (pointer into the request) for unusable
+/// Thesis chapter 3: four-cornered cycles are one discrete Coons patch, others take the
+/// general layout of 3.2 (core/quad/cycle_layout.h); close breaks of neighbouring cycles are
+/// merged and interval counts assigned network-wide (3.3). A requested cycle that cannot be
+/// surfaced is Unsolvable at "/cycles/<i>"; a found one is left out and reported. Throws InvalidInput (pointer into the request) for unusable
 /// geometry, DeadlineExceeded when time runs out. Deterministic.
 Quadrangulation quadrangulate(const CurveNetwork& network, const QuadrangulateOptions& options,
                               const Deadline& deadline);

@@ -96,5 +96,23 @@ TEST(SketchedNetworks, OverTracedStrokesLeaveNoSliverCycles) {
   }
 }
 
+TEST(SketchedNetworks, MergingCloseBreaksRemovesTJunctions) {
+  // Thesis 3.3: a break of one cycle within 5 delta of its neighbour's break on a shared curve
+  // is moved onto it. On sewing_machine (34 cycles, many small general faces) that removes
+  // short spans whose interval counts could not be equalised: fewer T-junctions and fewer
+  // quads, every cycle still surfaced with valid quads.
+  const quad::CurveNetwork input = shared_network("sewing_machine");
+  quad::QuadrangulateOptions off;
+  off.break_merge_spacings = 0;
+  const quad::Quadrangulation without = quad::quadrangulate(input, off, Deadline(60));
+  const quad::Quadrangulation with = quad::quadrangulate(input, {}, Deadline(60));
+  EXPECT_EQ(without.t_junctions, 44);
+  EXPECT_EQ(with.t_junctions, 40);
+  EXPECT_LT(with.mesh.faces.size(), without.mesh.faces.size());
+  EXPECT_EQ(with.unsurfaced_cycles, 0);
+  EXPECT_GT(with.min_scaled_jacobian, 0.0);
+  EXPECT_EQ(check_mesh(with.mesh).t_junctions, with.t_junctions);
+}
+
 }  // namespace
 }  // namespace sketchlift::api
