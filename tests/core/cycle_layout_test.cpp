@@ -20,27 +20,6 @@ namespace {
 using test::polygon2;
 using Surface = std::function<Vec3(double, double)>;
 
-/// Distance from p to the surface f over the unit square (grid search + local refinement).
-double distance_to_surface(const Vec3& p, const Surface& f) {
-  double bu = 0, bv = 0, best = 1e300;
-  for (int i = 0; i <= 40; ++i)
-    for (int j = 0; j <= 40; ++j) {
-      const double d = (f(i / 40.0, j / 40.0) - p).squaredNorm();
-      if (d < best) { best = d; bu = i / 40.0; bv = j / 40.0; }
-    }
-  double h = 1 / 40.0;
-  for (int it = 0; it < 30; ++it) {
-    bool moved = false;
-    for (auto [du, dv] : std::vector<std::pair<double, double>>{{h, 0}, {-h, 0}, {0, h}, {0, -h}}) {
-      const double u = std::clamp(bu + du, 0.0, 1.0), v = std::clamp(bv + dv, 0.0, 1.0);
-      const double d = (f(u, v) - p).squaredNorm();
-      if (d < best) { best = d; bu = u; bv = v; moved = true; }
-    }
-    if (!moved) h /= 2;
-  }
-  return std::sqrt(best);
-}
-
 struct Expect {
   int patches = -1;
   int irregular = -1;
@@ -70,7 +49,7 @@ CycleLayout check(const Polyline3& loop, const Expect& e, const Surface* surface
   test::expect_valid_cycle_mesh(mesh, loop, size);
   if (surface) {
     double worst = 0;
-    for (const Vec3& v : mesh.vertices) worst = std::max(worst, distance_to_surface(v, *surface));
+    for (const Vec3& v : mesh.vertices) worst = std::max(worst, test::distance_to_surface(v, *surface, {{0, 0}, {1, 1}}));
     EXPECT_LT(worst, bound);
   }
   return l;

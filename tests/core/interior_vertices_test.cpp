@@ -227,34 +227,6 @@ std::vector<UV> regular_uv(int sides) {
   return out;
 }
 
-/// Distance from p to f over the bounding box of `domain` (grid, then pattern search).
-double distance_to_surface(const Vec3& p, const Surface& f, const std::vector<UV>& domain) {
-  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
-  for (const UV& q : domain) {
-    u0 = std::min(u0, q[0]); u1 = std::max(u1, q[0]);
-    v0 = std::min(v0, q[1]); v1 = std::max(v1, q[1]);
-  }
-  const int g = 30;
-  double bu = u0, bv = v0, best = 1e300;
-  for (int i = 0; i <= g; ++i)
-    for (int j = 0; j <= g; ++j) {
-      const double u = u0 + (u1 - u0) * i / g, v = v0 + (v1 - v0) * j / g;
-      const double d = (f(u, v) - p).squaredNorm();
-      if (d < best) { best = d; bu = u; bv = v; }
-    }
-  double hu = (u1 - u0) / g, hv = (v1 - v0) / g;
-  for (int it = 0; it < 80 && hu > 1e-12; ++it) {
-    bool moved = false;
-    for (auto [du, dv] : std::array<std::pair<double, double>, 4>{{{hu, 0}, {-hu, 0}, {0, hv}, {0, -hv}}}) {
-      const double u = std::clamp(bu + du, u0, u1), v = std::clamp(bv + dv, v0, v1);
-      const double d = (f(u, v) - p).squaredNorm();
-      if (d < best) { best = d; bu = u; bv = v; moved = true; }
-    }
-    if (!moved) { hu /= 2; hv /= 2; }
-  }
-  return std::sqrt(best);
-}
-
 /// The loop cut from f over the polygon `domain`, every sample moved `normal` x diameter
 /// along the surface normal and `along` x diameter within the surface across the curve.
 /// Each offset is a smooth noise of the loop's arc fraction s (a sketch wobbles, it does
@@ -322,7 +294,7 @@ NoisyRun run_noisy(const Surface& f, const std::vector<UV>& domain, double norma
     int count = 0;
     for (int v = 0; v < static_cast<int>(mesh.vertices.size()); ++v) {
       if (b.vertices.count(v)) continue;
-      const double d = distance_to_surface(mesh.vertices[v], f, domain);
+      const double d = test::distance_to_surface(mesh.vertices[v], f, domain);
       worst = std::max(worst, d);
       sum += d * d;
       ++count;

@@ -61,36 +61,6 @@ Polyline3 boundary_of(const Shape& s) {
   return test::mapped_polygon(s.domain, s.f, s.step);
 }
 
-/// Distance from p to f over the bounding box of `domain` (grid, then pattern search). The
-/// box is a superset of the region, so this is a lower bound of the true distance to the
-/// region; for the shapes here the nearest surface point lies inside the region anyway.
-double distance_to_surface(const Vec3& p, const Surface& f, const std::vector<UV>& domain) {
-  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
-  for (const UV& q : domain) {
-    u0 = std::min(u0, q[0]); u1 = std::max(u1, q[0]);
-    v0 = std::min(v0, q[1]); v1 = std::max(v1, q[1]);
-  }
-  const int g = 30;
-  double bu = u0, bv = v0, best = 1e300;
-  for (int i = 0; i <= g; ++i)
-    for (int j = 0; j <= g; ++j) {
-      const double u = u0 + (u1 - u0) * i / g, v = v0 + (v1 - v0) * j / g;
-      const double d = (f(u, v) - p).squaredNorm();
-      if (d < best) { best = d; bu = u; bv = v; }
-    }
-  double hu = (u1 - u0) / g, hv = (v1 - v0) / g;
-  for (int it = 0; it < 60 && hu > 1e-12; ++it) {
-    bool moved = false;
-    for (auto [du, dv] : std::vector<std::pair<double, double>>{{hu, 0}, {-hu, 0}, {0, hv}, {0, -hv}}) {
-      const double u = std::clamp(bu + du, u0, u1), v = std::clamp(bv + dv, v0, v1);
-      const double d = (f(u, v) - p).squaredNorm();
-      if (d < best) { best = d; bu = u; bv = v; moved = true; }
-    }
-    if (!moved) { hu /= 2; hv /= 2; }
-  }
-  return std::sqrt(best);
-}
-
 /// The uv point (in the domain) nearest to the 3D point x among the boundary's uv samples.
 UV uv_of(const Vec3& x, const Shape& s) {
   std::vector<UV> uv = s.dense_domain;
@@ -164,7 +134,7 @@ CycleLayout check(const Shape& s, const Expect& e) {
   EXPECT_NEAR(boundary_length / l.boundary.length(), 1.0, 0.01);
 
   double worst = 0;
-  for (const Vec3& v : mesh.vertices) worst = std::max(worst, distance_to_surface(v, s.f, s.domain));
+  for (const Vec3& v : mesh.vertices) worst = std::max(worst, test::distance_to_surface(v, s.f, s.domain));
   if (e.bound >= 0) EXPECT_LT(worst, e.bound) << "mesh leaves the known surface";
   std::printf("[ shape    ] %s | min SJ %.3f | max distance %.2e | diameter %.2f\n", what.c_str(),
               boundary.min_scaled_jacobian, worst, size);

@@ -1,9 +1,11 @@
 // tests/core/quad_test_shapes.h — closed test curves built in code for the quad tests.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "core/geometry/types.h"
@@ -131,6 +133,38 @@ inline std::vector<std::array<double, 2>> known_domain(int sides) {
 /// parameter domain.
 inline Polyline3 known_surface_cycle(const KnownSurface& s, int sides, double step = 0.02) {
   return mapped_polygon(known_domain(sides), s.f, step);
+}
+
+/// Distance from p to the surface f(u, v) over the bounding box of the parameter points
+/// `domain` (a 30 x 30 grid, then pattern search). The box is a superset of the region, so
+/// this is a lower bound of the distance to the region; for the suites' shapes the nearest
+/// surface point lies inside the region anyway.
+inline double distance_to_surface(const Vec3& p, const std::function<Vec3(double, double)>& f,
+                                  const std::vector<std::array<double, 2>>& domain) {
+  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
+  for (const auto& q : domain) {
+    u0 = std::min(u0, q[0]); u1 = std::max(u1, q[0]);
+    v0 = std::min(v0, q[1]); v1 = std::max(v1, q[1]);
+  }
+  const int g = 30;
+  double bu = u0, bv = v0, best = 1e300;
+  for (int i = 0; i <= g; ++i)
+    for (int j = 0; j <= g; ++j) {
+      const double u = u0 + (u1 - u0) * i / g, v = v0 + (v1 - v0) * j / g;
+      const double d = (f(u, v) - p).squaredNorm();
+      if (d < best) { best = d; bu = u; bv = v; }
+    }
+  double hu = (u1 - u0) / g, hv = (v1 - v0) / g;
+  for (int it = 0; it < 80 && hu > 1e-12; ++it) {
+    bool moved = false;
+    for (auto [du, dv] : std::array<std::pair<double, double>, 4>{{{hu, 0}, {-hu, 0}, {0, hv}, {0, -hv}}}) {
+      const double u = std::clamp(bu + du, u0, u1), v = std::clamp(bv + dv, v0, v1);
+      const double d = (f(u, v) - p).squaredNorm();
+      if (d < best) { best = d; bu = u; bv = v; moved = true; }
+    }
+    if (!moved) { hu /= 2; hv /= 2; }
+  }
+  return std::sqrt(best);
 }
 
 }  // namespace sketchlift::quad::test
