@@ -226,6 +226,23 @@ std::vector<std::array<UV, 2>> opposite_sides(const std::vector<UV>& h) {
   return {{mid(0), mid(3)}, {mid(1), mid(4)}, {mid(2), mid(5)}};
 }
 
+TEST(QuadKnownSurfaces, HeptagonOnASaddleIsSevenPatchesAroundOneVertex) {
+  // Like the pentagon: no two sides parallel, midpoint subdivision, one valence-7 vertex.
+  check({"saddle heptagon", saddle, regular(7), 0.01}, {14, 7, 1, {}, 0.01});
+}
+
+TEST(QuadKnownSurfaces, OctagonIsABandBetweenTwoCaps) {
+  // A regular octagon is a square with its corners cut: the two diagonal sides at each end
+  // pair across that end (a cap), E-W and N-S pair straight across; the caps and the band
+  // between are three patches without an interior vertex (four crossing chords would make
+  // six patches round three). Sides k = 0..7 face -45 + 45 k deg (SE, E, NE, N, NW, W, SW, S).
+  const std::vector<UV> h = regular(8);
+  auto side = [&](int k) { return UV{0.5 * (h[k][0] + h[(k + 1) % 8][0]), 0.5 * (h[k][1] + h[(k + 1) % 8][1])}; };
+  const std::vector<std::array<UV, 2>> pairs{{side(0), side(2)}, {side(1), side(5)}, {side(3), side(7)}, {side(4), side(6)}};
+  check({"saddle octagon", saddle, h, 0.01}, {8, 3, 0, pairs, 0.01});
+  check({"sphere octagon", sphere, h, 0.01}, {8, 3, 0, pairs, 0.04});
+}
+
 TEST(QuadKnownSurfaces, HexagonOnASphereIsThreePatchesAroundOneVertex) {
   // A regular hexagon's opposite sides are parallel: three chords pair them and cross
   // pairwise, three patches round one valence-3 vertex.
