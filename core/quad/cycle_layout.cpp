@@ -466,9 +466,12 @@ std::vector<FallbackMatching> fallback_matchings(const ClosedCurve& curve, const
 }
 
 /// Whether the layout's quads fold when meshed at `edge_length` (0: about 40 intervals across
-/// the cycle): a scaled Jacobian <= 0 or neighbours facing opposite ways.
+/// the cycle), but never finer than 100 intervals across it, so a tiny requested edge length
+/// cannot make the test itself the expensive step: a scaled Jacobian <= 0 or neighbours
+/// facing opposite ways.
 bool layout_folds(const CycleLayout& l, double edge_length) {
-  const double h = edge_length > 0 ? edge_length : l.boundary.diameter() / 40;
+  const double diameter = l.boundary.diameter();
+  const double h = edge_length > 0 ? std::max(edge_length, diameter / 100) : diameter / 40;
   const PolyMesh mesh = mesh_cycle_layout(l, chord_intervals(l, h));
   const std::vector<char> folded = folded_faces(mesh, std::vector<int>(mesh.faces.size(), 0));
   return std::find(folded.begin(), folded.end(), 1) != folded.end();

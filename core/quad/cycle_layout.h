@@ -37,8 +37,8 @@ struct CycleLayoutOptions {
   /// docs/design/quad_fallback.md.
   bool fallback = true;
   /// Edge length the fold test of `fallback` meshes the layout at (0: the cycle's diameter
-  /// / 40). quadrangulate() passes the network's edge length: folds are judged at the
-  /// resolution that is served.
+  /// / 40; never finer than the diameter / 100). quadrangulate() passes the network's edge
+  /// length: folds are judged at the resolution that is served.
   double fold_check_edge_length = 0;
 };
 
