@@ -135,16 +135,20 @@ double distance_to_polyline(const Vec3& x, const Polyline3& p) {
 struct BridgeEnds { size_t p = 0, q = 0; double d2 = 0; };
 
 /// The shortest straight segment between the samples of segment bi of `loop` (bridge
-/// samples excluded) and segment bj of `hole`; among near-equal ones the one nearest both
-/// segments' middles. d2 = inf when a segment has no usable sample.
+/// samples excluded) and segment bj of `hole` (its corners excluded, `hole_corner`); among
+/// near-equal ones the one nearest both segments' middles. d2 = inf when a segment has no
+/// usable sample. A bridge ending at a hole's corner would add a break to the outer side
+/// only: the ring's segment count comes out odd (a square between two others, bridged at
+/// its corner: 31 segments, no perfect matching).
 BridgeEnds shortest_bridge(const LoopShapes& a, const LoopShapes& b, const Polyline3& loop,
-                           const Polyline3& hole, const std::vector<char>& on_bridge, int bi, int bj) {
+                           const Polyline3& hole, const std::vector<char>& on_bridge,
+                           const std::vector<char>& hole_corner, int bi, int bj) {
   size_t pa = 0, pb = 0;
   double d2 = std::numeric_limits<double>::infinity();
   for (size_t p = 0; p < loop.size(); ++p) {
     if (a.sample_segment[p] != bi || on_bridge[p]) continue;
     for (size_t q = 0; q < hole.size(); ++q) {
-      if (b.sample_segment[q] != bj) continue;
+      if (b.sample_segment[q] != bj || hole_corner[q]) continue;
       const double d = (loop[p] - hole[q]).squaredNorm();
       if (d < d2 - 1e-24) { d2 = d; pa = p; pb = q; }
     }
@@ -162,7 +166,7 @@ BridgeEnds shortest_bridge(const LoopShapes& a, const LoopShapes& b, const Polyl
   for (size_t p = 0; p < loop.size(); ++p) {
     if (a.sample_segment[p] != bi || on_bridge[p]) continue;
     for (size_t q = 0; q < hole.size(); ++q) {
-      if (b.sample_segment[q] != bj || (loop[p] - hole[q]).squaredNorm() > limit) continue;
+      if (b.sample_segment[q] != bj || hole_corner[q] || (loop[p] - hole[q]).squaredNorm() > limit) continue;
       const double o = off(a, bi, p) + off(b, bj, q);
       if (o < best_off - 1e-12) { best_off = o; pa = p; pb = q; }
     }
@@ -178,8 +182,12 @@ bool segments_meet(const Vec2& p0, const Vec2& p1, const Vec2& q0, const Vec2& q
   const double d1 = orient(q0, q1, p0), d2 = orient(q0, q1, p1);
   const double d3 = orient(p0, p1, q0), d4 = orient(p0, p1, q1);
   if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
-  auto on = [](const Vec2& a, const Vec2& b, const Vec2& c, double o) {
-    return o == 0 && std::min(a.x(), b.x()) <= c.x() && c.x() <= std::max(a.x(), b.x()) &&
+  // Collinear within rounding: the loops lie in tilted planes, so a bridge running along a
+  // hole's side (the middle of three squares bridged from below, along the square's side)
+  // gives orientations of ~1e-16, not 0. Collinear: |orient| <= 1e-9 x the squared extent.
+  const double tol = 1e-9 * std::max((p1 - p0).squaredNorm(), (q1 - q0).squaredNorm());
+  auto on = [tol](const Vec2& a, const Vec2& b, const Vec2& c, double o) {
+    return std::abs(o) <= tol && std::min(a.x(), b.x()) <= c.x() && c.x() <= std::max(a.x(), b.x()) &&
            std::min(a.y(), b.y()) <= c.y() && c.y() <= std::max(a.y(), b.y());
   };
   return on(q0, q1, p0, d1) || on(q0, q1, p1, d2) || on(p0, p1, q0, d3) || on(p0, p1, q1, d4);
@@ -288,10 +296,13 @@ std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> hole_awa
 /// nearest hole; only the breaks of a hole's cell are carried to it, and where the cell
 /// changes along the outer loop is a break too, carried to both holes (the face parts there
 /// between the two rings; the hole pieces between those images face each other). Returned,
-/// when some hole has no corners: the pieces of `loop` (a bridged cycle, sample ranges walked
-/// forward) of the outer loop between its breaks, and of every cornerless hole between the
-/// images, both cut at the bridge ends, each to be one locked segment. Holes with corners
-/// keep their own breaks; an outer loop with fewer than 3 breaks has none to give.
+/// when some hole has no corners or the face has several holes: the pieces of `loop` (a
+/// bridged cycle, sample ranges walked forward) of the outer loop between its breaks (the
+/// cell changes included), and of every cornerless hole between the images, both cut at the
+/// bridge ends, each to be one locked segment. Holes with corners keep their own breaks
+/// (unlocked); an outer loop with fewer than 3 breaks has none to give. Without the locked
+/// cell changes refinement cut the long sides of three squares in a row at 1.75 and 3.5
+/// instead of 2.5 and 4.5 (110 quads folded).
 /// Deterministic; O(samples x (outer + hole samples)).
 std::vector<std::array<int, 2>> radial_hole_segments(const Polyline3& loop, const Polyline3& outer,
                                                      const std::vector<Polyline3>& holes,
@@ -299,7 +310,7 @@ std::vector<std::array<int, 2>> radial_hole_segments(const Polyline3& loop, cons
   std::vector<std::array<int, 2>> out;
   std::vector<char> cornerless(holes.size(), 0);
   for (size_t h = 0; h < holes.size(); ++h) cornerless[h] = find_corners(holes[h], {}, corners).samples.empty();
-  if (std::find(cornerless.begin(), cornerless.end(), 1) == cornerless.end()) return out;
+  if (holes.size() < 2 && std::find(cornerless.begin(), cornerless.end(), 1) == cornerless.end()) return out;
   // The outer loop's breaks of thesis 3.2.1, each on its nearest sample.
   std::vector<int> breaks;
   {
@@ -442,6 +453,8 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
     const LoopShapes a = loop_shapes(out.loop, out.joins, false,
                                      outer_scaled(options.segmentation, outer_len, loop_length(out.loop)), options);
     const LoopShapes b = loop_shapes(hole, {}, true, options.segmentation, options);
+    std::vector<char> hole_corner(hole.size(), 0);
+    for (int k : find_corners(hole, {}, options.segmentation.corners).samples) hole_corner[static_cast<size_t>(k)] = 1;
     std::vector<SegmentShape> shapes = a.shapes;
     shapes.insert(shapes.end(), b.shapes.begin(), b.shapes.end());
     std::vector<Vec3> dirs = a.directions;
@@ -476,7 +489,7 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
     size_t pa = 0, pb = 0;
     double d2 = std::numeric_limits<double>::infinity();
     for (const auto& cand : candidates) {
-      const auto [p, q, d] = shortest_bridge(a, b, out.loop, hole, on_bridge, cand[0], cand[1]);
+      const auto [p, q, d] = shortest_bridge(a, b, out.loop, hole, on_bridge, hole_corner, cand[0], cand[1]);
       if (!std::isfinite(d) || bridge_crosses(out.loop[p], hole[q], obstacles, normal)) continue;
       bi = cand[0]; pa = p; pb = q; d2 = d;
       break;

@@ -43,7 +43,7 @@ struct BridgedLoop {
 /// Thesis 3.4: for each hole (input order) the pair of segments, one on the loop built so
 /// far (outer loop or an already bridged hole, bridge samples excluded) and one on the hole,
 /// with the least matching cost c_ij is located, and the shortest straight segment between
-/// their samples becomes a bridge. Pairs on the outer loop are tried first (each hole then
+/// their samples (never at one of the hole's corners) becomes a bridge. Pairs on the outer loop are tried first (each hole then
 /// gets a ring of its own; docs/design/quad_holes.md), an earlier hole only when no bridge
 /// to the outer loop crosses no loop. The cycle is walked outer -> bridge -> hole (in the
 /// opposite orientation of the outer loop; holes are reversed if needed) -> bridge back.
@@ -60,8 +60,9 @@ struct HoledMesh {
 
 /// Quadrangulates a face with holes: bridges (above), lays out the single cycle as usual
 /// (cycle_layout, thesis 3.2) with the bridge sides locked and pinned to each other, pairs
-/// through a hole and pairs of two outer segments ranked last, and a hole without corners
-/// given the outer loop's breaks by polar angle (ring layouts, docs/design/quad_holes.md),
+/// through a hole and pairs of two outer segments ranked last, a hole without corners
+/// given the outer loop's breaks by polar angle and, with several holes, the outer loop cut
+/// where its nearest hole changes (ring layouts, docs/design/quad_holes.md),
 /// meshes it with `edge_length` and welds the two sides of every bridge (vertices within
 /// 1e-7 of the loop's diagonal). Unsolvable at "/holes" when
 /// the layout fails (no perfect matching), or the mesh is not watertight with 1 + holes
