@@ -23,6 +23,9 @@ constexpr double kPinned = 1e3;
 constexpr double kThroughHole = 10;
 /// Added to the cost of a pair of two outer-loop segments (hole_aware_costs).
 constexpr double kOuterToOuter = 10;
+/// Added to the cost of a pair of an outer segment and a hole segment of another cell
+/// (hole_aware_costs).
+constexpr double kOtherCell = 10;
 
 Vec3 vector_area(const Polyline3& p) {
   Vec3 a = Vec3::Zero();
@@ -267,6 +270,17 @@ std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> hole_awa
     };
     std::vector<char> on_outer(static_cast<size_t>(n), 0);
     for (int k = 0; k < n; ++k) on_outer[static_cast<size_t>(k)] = distance_to_polyline(middle(k), outer) <= 1e3 * tolerance;
+    // Cell of every segment: the hole nearest its middle point (a hole's own segments: that
+    // hole). One hole: every segment in cell 0.
+    std::vector<int> cell(static_cast<size_t>(n), 0);
+    if (holes.size() > 1)
+      for (int k = 0; k < n; ++k) {
+        double best = std::numeric_limits<double>::infinity();
+        for (size_t h = 0; h < holes.size(); ++h) {
+          const double d = distance_to_polyline(middle(k), holes[h]);
+          if (d < best) { best = d; cell[static_cast<size_t>(k)] = static_cast<int>(h); }
+        }
+      }
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) {
         if (pinned[static_cast<size_t>(i)] || pinned[static_cast<size_t>(j)]) continue;
@@ -274,6 +288,11 @@ std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> hole_awa
           cost(i, j) = cost(j, i) = kOuterToOuter + cost(i, j);
         if (bridge_crosses(middle(i), middle(j), loops, normal) || inside_a_hole(0.5 * (middle(i) + middle(j))))
           cost(i, j) = cost(j, i) = kThroughHole + cost(i, j);
+        // An outer segment and a hole segment of different cells: the strip would run past
+        // the outer segment's own hole, across that hole's ring.
+        if (on_outer[static_cast<size_t>(i)] != on_outer[static_cast<size_t>(j)] &&
+            cell[static_cast<size_t>(i)] != cell[static_cast<size_t>(j)])
+          cost(i, j) = cost(j, i) = kOtherCell + cost(i, j);
       }
     for (const auto& [a, b] : twins) {
       for (int k = 0; k < n; ++k) {
@@ -453,8 +472,21 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
     const LoopShapes a = loop_shapes(out.loop, out.joins, false,
                                      outer_scaled(options.segmentation, outer_len, loop_length(out.loop)), options);
     const LoopShapes b = loop_shapes(hole, {}, true, options.segmentation, options);
+    // Hole samples a bridge may not end at: its corners and, since the bridged loop's corner
+    // window (scaled to the outer loop's length) lets a join suppress a corner next to it,
+    // every sample within that window of a corner (two squares on a diagonal: bridged one
+    // sample off a corner, the corner vanished, 20 segments, an irregular vertex, 94 folds).
     std::vector<char> hole_corner(hole.size(), 0);
-    for (int k : find_corners(hole, {}, options.segmentation.corners).samples) hole_corner[static_cast<size_t>(k)] = 1;
+    {
+      const ClosedCurve hc = make_closed_curve(hole);
+      const double window = options.segmentation.corners.window * outer_len;
+      for (int k : find_corners(hole, {}, options.segmentation.corners).samples)
+        for (size_t q = 0; q < hole.size(); ++q) {
+          double d = std::abs(hc.arc[q] - hc.arc[static_cast<size_t>(k)]);
+          d = std::min(d, hc.length() - d);
+          if (d <= window) hole_corner[q] = 1;
+        }
+    }
     std::vector<SegmentShape> shapes = a.shapes;
     shapes.insert(shapes.end(), b.shapes.begin(), b.shapes.end());
     std::vector<Vec3> dirs = a.directions;
@@ -483,6 +515,17 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
         return on_outer[static_cast<size_t>(x[0])] > on_outer[static_cast<size_t>(y[0])];
       return cost(x[0], na + x[1]) < cost(y[0], na + y[1]) - 1e-12;
     });
+    // With several holes a bridge from the outer loop starts in the hole's own cell (the outer
+    // samples nearer to it than to any other hole): each ring lies in its cell, and a bridge
+    // from another cell runs across that cell's ring (two squares on a diagonal: bridged from
+    // the far sides, y = 1.5 and 2.5 right across the face, 485 quads folded). Bridges to
+    // earlier holes and single holes are not restricted.
+    auto in_own_cell = [&](const Vec3& x) {
+      const double own = distance_to_polyline(x, holes[h]);
+      for (size_t g = 0; g < holes.size(); ++g)
+        if (g != h && distance_to_polyline(x, holes[g]) < own) return false;
+      return true;
+    };
     std::vector<const Polyline3*> obstacles = {&out.loop, &hole};
     for (size_t g = h + 1; g < holes.size(); ++g) obstacles.push_back(&holes[g]);
     int bi = -1;
@@ -491,6 +534,7 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
     for (const auto& cand : candidates) {
       const auto [p, q, d] = shortest_bridge(a, b, out.loop, hole, on_bridge, hole_corner, cand[0], cand[1]);
       if (!std::isfinite(d) || bridge_crosses(out.loop[p], hole[q], obstacles, normal)) continue;
+      if (out.origin[p][0] == 0 && !in_own_cell(out.loop[p])) continue;
       bi = cand[0]; pa = p; pb = q; d2 = d;
       break;
     }
