@@ -304,6 +304,60 @@ std::function<void(const std::vector<SegmentShape>&, Eigen::MatrixXd&)> hole_awa
   };
 }
 
+/// Where the face parts between the rings of holes `a` and `b` on the outer loop, near its
+/// sample `near` (where the nearest hole changes): the ray from the middle of the two holes'
+/// closest samples (near-ties averaged), across the line joining them, meets the outer loop
+/// there (the designer's cut through the gap). Two squares on a diagonal: the nearest-hole
+/// change is at x = 1.27 on the top side, left of the first square's right side, and the
+/// strip between the squares got a reflex corner (84 quads folded); the gap's ray gives 2.5.
+/// Returned: the outer sample nearest the hit, of the two rays the one nearer `near`; `near`
+/// itself when a ray meets a hole first or no ray meets the outer loop. O(|a| |b| + |outer|).
+int gap_cut(const Polyline3& outer, const Polyline3& a, const Polyline3& b, int near) {
+  const PlaneFrame flat(vector_area(outer));
+  double best = std::numeric_limits<double>::infinity();
+  for (const Vec3& x : a)
+    for (const Vec3& y : b) best = std::min(best, (x - y).squaredNorm());
+  Vec2 mid = Vec2::Zero(), dir = Vec2::Zero();
+  int ties = 0;
+  for (const Vec3& x : a)
+    for (const Vec3& y : b)
+      if ((x - y).squaredNorm() <= best * (1 + 1e-9)) {
+        mid += 0.5 * (flat(x) + flat(y));
+        dir += flat(y) - flat(x);
+        ++ties;
+      }
+  if (ties == 0 || !(dir.norm() > 0)) return near;
+  mid /= ties;
+  const Vec2 across = Vec2(-dir.y(), dir.x()).normalized();
+  auto first_hit = [&](const Polyline3& loop, const Vec2& d) {
+    double t_best = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < loop.size(); ++k) {
+      const Vec2 p = flat(loop[k]), q = flat(loop[(k + 1) % loop.size()]);
+      const Vec2 e = q - p;
+      const double den = d.x() * e.y() - d.y() * e.x();
+      if (std::abs(den) < 1e-14 * e.norm()) continue;
+      const Vec2 w = p - mid;
+      const double t = (w.x() * e.y() - w.y() * e.x()) / den;
+      const double u = (w.x() * d.y() - w.y() * d.x()) / den;
+      if (u >= 0 && u <= 1 && t > 0) t_best = std::min(t_best, t);
+    }
+    return t_best;
+  };
+  int out = near;
+  double out_d = std::numeric_limits<double>::infinity();
+  for (const Vec2& d : {across, Vec2(-across)}) {
+    const double t = first_hit(outer, d);
+    if (!std::isfinite(t) || first_hit(a, d) < t || first_hit(b, d) < t) continue;
+    const Vec2 hit = mid + t * d;
+    size_t k_best = 0;
+    for (size_t k = 1; k < outer.size(); ++k)
+      if ((flat(outer[k]) - hit).squaredNorm() < (flat(outer[k_best]) - hit).squaredNorm()) k_best = k;
+    const double dn = (flat(outer[k_best]) - flat(outer[static_cast<size_t>(near)])).norm();
+    if (dn < out_d) { out_d = dn; out = static_cast<int>(k_best); }
+  }
+  return out;
+}
+
 /// Thesis 3.4 leaves the segmentation of the single cycle to 3.2.1, which gives a loop
 /// without corners arbitrary breaks (curvature maximum, half-way round). For a hole that is
 /// not where its breaks belong: the face round it is a ring of patches, each joining an outer
@@ -361,7 +415,8 @@ std::vector<std::array<int, 2>> radial_hole_segments(const Polyline3& loop, cons
   for (size_t k = 0; k < m; ++k) {
     const int before = cell[(k + m - 1) % m];
     if (before != cell[k]) {
-      breaks.push_back(static_cast<int>(k));
+      breaks.push_back(gap_cut(outer, holes[static_cast<size_t>(before)], holes[k < m ? static_cast<size_t>(cell[k]) : 0],
+                               static_cast<int>(k)));
       owners.push_back({before, cell[k]});
     }
   }
