@@ -367,7 +367,8 @@ int gap_cut(const Polyline3& outer, const Polyline3& a, const Polyline3& b, int 
 /// hole's area centroid (rays from the centre of a star-shaped hole meet neither each other
 /// nor the hole again). With several holes each outer sample belongs to the cell of its
 /// nearest hole; only the breaks of a hole's cell are carried to it, and where the cell
-/// changes along the outer loop is a break too, carried to both holes (the face parts there
+/// changes along the outer loop, moved to where the ray through the gap between the two
+/// holes meets it (gap_cut), is a break too, carried to both holes (the face parts there
 /// between the two rings; the hole pieces between those images face each other). Returned,
 /// when some hole has no corners or the face has several holes: the pieces of `loop` (a
 /// bridged cycle, sample ranges walked forward) of the outer loop between its breaks (the
