@@ -416,7 +416,7 @@ std::vector<std::array<int, 2>> radial_hole_segments(const Polyline3& loop, cons
   for (size_t k = 0; k < m; ++k) {
     const int before = cell[(k + m - 1) % m];
     if (before != cell[k]) {
-      breaks.push_back(gap_cut(outer, holes[static_cast<size_t>(before)], holes[k < m ? static_cast<size_t>(cell[k]) : 0],
+      breaks.push_back(gap_cut(outer, holes[static_cast<size_t>(before)], holes[static_cast<size_t>(cell[k])],
                                static_cast<int>(k)));
       owners.push_back({before, cell[k]});
     }
