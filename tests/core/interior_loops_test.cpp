@@ -451,38 +451,57 @@ TEST(InteriorLoopsNetwork, FilledHoleWeldsWithItsFace) {
   EXPECT_EQ(q.cycles[2].patches, 1);
 }
 
+/// A circle of `samples` points round (cx, cy) as one closed curve appended to `net`; returns
+/// the cycle over it.
+Cycle circle_curve(CurveNetwork& net, double cx, double cy, double r, int samples) {
+  Polyline3 circle;
+  for (int k = 0; k <= samples; ++k) {
+    const double t = 2 * std::numbers::pi * (k % samples) / samples;
+    circle.push_back(Vec3(cx + r * std::cos(t), cy + r * std::sin(t), 0));
+  }
+  net.curves.push_back({"hole", circle});
+  return {{static_cast<int>(net.curves.size()) - 1, false}};
+}
+
+/// Area of the quads projected on the z = 0 plane.
+double projected_area(const PolyMesh& mesh) {
+  double area = 0;
+  for (const auto& f : mesh.faces)
+    area += 0.5 * (mesh.vertices[f[2]] - mesh.vertices[f[0]]).cross(mesh.vertices[f[3]] - mesh.vertices[f[1]]).z();
+  return area;
+}
+
+/// `net` (cycle 0 the outer face, the others its holes) meshed at edge 0.1, expecting what a
+/// holed face over the network path must be: no folded quad, watertight, one boundary loop
+/// more than holes, cycle 0 with `segments` / `patches` and the holes without patches, and
+/// the quads' area within `area_tol` of `area`.
+Quadrangulation expect_network_face(const CurveNetwork& net, int segments, int patches, double area, double area_tol) {
+  QuadrangulateOptions o;
+  o.edge_length = 0.1;
+  const Quadrangulation q = quadrangulate(net, o, Deadline::never());
+  const std::vector<char> folded = folded_faces(q.mesh, std::vector<int>(q.mesh.faces.size(), 0));
+  EXPECT_EQ(std::count(folded.begin(), folded.end(), 1), 0);
+  EXPECT_TRUE(q.watertight);
+  EXPECT_EQ(check_mesh(q.mesh).boundary_loops, static_cast<int>(net.holes.size()) + 1);
+  EXPECT_EQ(q.cycles.size(), net.cycles.size());
+  EXPECT_EQ(q.cycles[0].segments, segments);
+  EXPECT_EQ(q.cycles[0].patches, patches);
+  for (size_t c = 1; c < q.cycles.size(); ++c) EXPECT_EQ(q.cycles[c].patches, 0) << c;
+  EXPECT_NEAR(projected_area(q.mesh), area, area_tol);
+  std::cout << "network face: quads " << q.mesh.faces.size() << " min SJ " << q.min_scaled_jacobian << "\n";
+  return q;
+}
+
 // The circle hole over the network path (one closed curve as the hole's cycle): the square's
 // corners carried onto the circle, a ring of 5 patches as in HoledFace/circle_in_square.
 TEST(InteriorLoopsNetwork, CircleHoleMeshesAsARing) {
   CurveNetwork net;
   net.cycles.push_back(square_curves(net, "o", 0, 0, 3, 3));
-  Polyline3 circle;
-  for (int k = 0; k <= 96; ++k) {
-    const double t = 2 * std::numbers::pi * (k % 96) / 96;
-    circle.push_back(Vec3(1.5 + 0.7 * std::cos(t), 1.5 + 0.7 * std::sin(t), 0));
-  }
-  net.curves.push_back({"hole", circle});
-  net.cycles.push_back({{static_cast<int>(net.curves.size()) - 1, false}});
+  net.cycles.push_back(circle_curve(net, 1.5, 1.5, 0.7, 96));
   net.holes = {{0, 1}};
-  QuadrangulateOptions o;
-  o.edge_length = 0.1;
-  const Quadrangulation q = quadrangulate(net, o, Deadline::never());
-  const MeshCheck check = check_mesh(q.mesh);
-  std::vector<int> group(q.mesh.faces.size(), 0);
-  const std::vector<char> folded = folded_faces(q.mesh, group);
-  EXPECT_EQ(std::count(folded.begin(), folded.end(), 1), 0);
-  EXPECT_TRUE(q.watertight);
-  EXPECT_EQ(check.boundary_loops, 2);
-  EXPECT_GT(q.min_scaled_jacobian, 0.5);
-  ASSERT_EQ(q.cycles.size(), 2u);
-  EXPECT_EQ(q.cycles[0].segments, 12);
-  EXPECT_EQ(q.cycles[0].patches, 5);
-  double area = 0;
-  for (const auto& f : q.mesh.faces)
-    area += 0.5 * (q.mesh.vertices[f[2]] - q.mesh.vertices[f[0]]).cross(q.mesh.vertices[f[3]] - q.mesh.vertices[f[1]]).z();
   const double polygon = 0.5 * 96 * 0.49 * std::sin(2 * std::numbers::pi / 96);  // the 96-gon hole
-  EXPECT_NEAR(area, 9.0 - polygon, 1e-3);
-  std::cout << "network circle: quads " << q.mesh.faces.size() << " min SJ " << q.min_scaled_jacobian << "\n";
+  const Quadrangulation q = expect_network_face(net, 12, 5, 9.0 - polygon, 1e-3);
+  EXPECT_GT(q.min_scaled_jacobian, 0.5);
 }
 
 // Two holes over the network path: the double ring of HoledFace/two_holes, welded across
@@ -493,25 +512,7 @@ TEST(InteriorLoopsNetwork, TwoHolesMeshAsTwoRings) {
   net.cycles.push_back(square_curves(net, "a", 1, 1, 2, 2));
   net.cycles.push_back(square_curves(net, "b", 3, 1, 4, 2));
   net.holes = {{0, 1}, {0, 2}};
-  QuadrangulateOptions o;
-  o.edge_length = 0.1;
-  const Quadrangulation q = quadrangulate(net, o, Deadline::never());
-  const MeshCheck check = check_mesh(q.mesh);
-  std::vector<int> group(q.mesh.faces.size(), 0);
-  const std::vector<char> folded = folded_faces(q.mesh, group);
-  EXPECT_EQ(std::count(folded.begin(), folded.end(), 1), 0);
-  EXPECT_TRUE(q.watertight);
-  EXPECT_EQ(check.boundary_loops, 3);
-  ASSERT_EQ(q.cycles.size(), 3u);
-  EXPECT_EQ(q.cycles[0].segments, 22);
-  EXPECT_EQ(q.cycles[0].patches, 10);
-  EXPECT_EQ(q.cycles[1].patches, 0);
-  EXPECT_EQ(q.cycles[2].patches, 0);
-  double area = 0;
-  for (const auto& f : q.mesh.faces)
-    area += 0.5 * (q.mesh.vertices[f[2]] - q.mesh.vertices[f[0]]).cross(q.mesh.vertices[f[3]] - q.mesh.vertices[f[1]]).z();
-  EXPECT_NEAR(area, 13.0, 1e-9);  // straight sides: exact
-  std::cout << "network two holes: quads " << q.mesh.faces.size() << " min SJ " << q.min_scaled_jacobian << "\n";
+  expect_network_face(net, 22, 10, 13.0, 1e-9);  // straight sides: exact
 }
 
 // Two circle holes over the network path, each one closed curve: two rings as in
@@ -519,34 +520,10 @@ TEST(InteriorLoopsNetwork, TwoHolesMeshAsTwoRings) {
 TEST(InteriorLoopsNetwork, TwoCircleHolesMeshAsTwoRings) {
   CurveNetwork net;
   net.cycles.push_back(square_curves(net, "o", 0, 0, 5, 3));
-  for (double cx : {1.5, 3.5}) {
-    Polyline3 circle;
-    for (int k = 0; k <= 80; ++k) {
-      const double t = 2 * std::numbers::pi * (k % 80) / 80;
-      circle.push_back(Vec3(cx + 0.6 * std::cos(t), 1.5 + 0.6 * std::sin(t), 0));
-    }
-    net.curves.push_back({"hole", circle});
-    net.cycles.push_back({{static_cast<int>(net.curves.size()) - 1, false}});
-  }
+  for (double cx : {1.5, 3.5}) net.cycles.push_back(circle_curve(net, cx, 1.5, 0.6, 80));
   net.holes = {{0, 1}, {0, 2}};
-  QuadrangulateOptions o;
-  o.edge_length = 0.1;
-  const Quadrangulation q = quadrangulate(net, o, Deadline::never());
-  const MeshCheck check = check_mesh(q.mesh);
-  std::vector<int> group(q.mesh.faces.size(), 0);
-  const std::vector<char> folded = folded_faces(q.mesh, group);
-  EXPECT_EQ(std::count(folded.begin(), folded.end(), 1), 0);
-  EXPECT_TRUE(q.watertight);
-  EXPECT_EQ(check.boundary_loops, 3);
-  ASSERT_EQ(q.cycles.size(), 3u);
-  EXPECT_EQ(q.cycles[0].segments, 22);
-  EXPECT_EQ(q.cycles[0].patches, 10);
-  double area = 0;
-  for (const auto& f : q.mesh.faces)
-    area += 0.5 * (q.mesh.vertices[f[2]] - q.mesh.vertices[f[0]]).cross(q.mesh.vertices[f[3]] - q.mesh.vertices[f[1]]).z();
   const double polygon = 0.5 * 80 * 0.36 * std::sin(2 * std::numbers::pi / 80);  // each 80-gon hole
-  EXPECT_NEAR(area, 15.0 - 2 * polygon, 1e-3 * (15.0 - 2 * polygon));  // holes resampled by the mesh
-  std::cout << "network two circles: quads " << q.mesh.faces.size() << " min SJ " << q.min_scaled_jacobian << "\n";
+  expect_network_face(net, 22, 10, 15.0 - 2 * polygon, 1e-3 * (15.0 - 2 * polygon));  // holes resampled
 }
 
 TEST(InteriorLoopsNetwork, BadHolesAreInvalidInputAtTheirPointer) {
