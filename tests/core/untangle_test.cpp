@@ -83,5 +83,23 @@ TEST(Untangle, EachGroupIsRepairedOrLeftAsItWas) {
   for (size_t v = 16; v < mesh.vertices.size(); ++v) EXPECT_EQ(mesh.vertices[v], before.vertices[v]) << v;
 }
 
+TEST(Untangle, RepairNeverMovesAnotherGroupsVertices) {
+  // One 4 x 4 grid, two groups (columns 0-1 and 2-3) meeting along the fixed column x = 2.
+  // The fold is next to that column; the right group's free vertices one ring away stay.
+  PolyMesh mesh;
+  add_grid(mesh, 4, 0);
+  std::vector<char> fixed = boundary_fixed(mesh, 4, 1);
+  for (int j = 0; j <= 4; ++j) fixed[static_cast<size_t>(j * 5 + 2)] = 1;
+  std::vector<int> group(mesh.faces.size());
+  for (size_t f = 0; f < group.size(); ++f) group[f] = f % 4 < 2 ? 0 : 1;
+  mesh.vertices[6] = Vec3(2.4, 1.3, 0);  // vertex (1, 1) pushed past the shared column
+  for (int j = 1; j < 4; ++j) mesh.vertices[static_cast<size_t>(j * 5 + 3)] += Vec3(0.2, 0.1, 0);  // valid, not smooth
+  const PolyMesh before = mesh;
+  const UntangleResult r = untangle_folds(mesh, fixed, group);
+  EXPECT_GT(r.folded_before, 0);
+  EXPECT_EQ(r.folded_after, 0);
+  for (int j = 1; j < 4; ++j) EXPECT_EQ(mesh.vertices[static_cast<size_t>(j * 5 + 3)], before.vertices[static_cast<size_t>(j * 5 + 3)]) << j;
+}
+
 }  // namespace
 }  // namespace sketchlift
