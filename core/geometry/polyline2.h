@@ -52,8 +52,8 @@ std::optional<RayHit> ray_segment(const Vec2& o, const Vec2& d, const Vec2& a, c
 std::optional<std::pair<double, double>> segment_segment(const Vec2& a, const Vec2& b,
                                                          const Vec2& c, const Vec2& d);
 
-/// Signed turning angle (radians, left positive in x-right/y-down = clockwise on screen
-/// counts negative) from direction a to direction b.
+/// Signed angle (radians, in (-pi, pi]) that rotates direction a onto direction b:
+/// atan2(a x b, a . b). Positive turns from +x towards +y, which on a y-down page is clockwise.
 double turning_angle(const Vec2& a, const Vec2& b);
 
 /// Unsigned angle between two directions, in [0, pi].
