@@ -71,12 +71,13 @@ ObjPolylines read_obj_polylines(std::string_view text, const Limits& limits) {
   std::size_t pos = 0;
   while (pos <= text.size()) {
     const auto nl = text.find('\n', pos);
-    const std::string_view line =
+    std::string_view line =
         text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+    line = line.substr(0, line.find('#'));  // a comment runs to the end of its line
     pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
     ++line_no;
     const auto t = tokens(line);
-    if (t.empty() || t[0][0] == '#') continue;
+    if (t.empty()) continue;
     const std::string_view rec = t[0];
     if (rec == "v") {
       if (t.size() < 4)

@@ -58,6 +58,16 @@ TEST(ObjPolylines, LongLRecordIsOnePolyline) {
   EXPECT_EQ(r.chains[0][3], Vec3(3, 0, 0));
 }
 
+TEST(ObjPolylines, TrailingCommentsEndEveryRecord) {
+  const auto r = read_obj_polylines(
+      "v 0 0 0 # origin\nv 1 0 0#x\nv 2 0 0\nl 1 2 3 # the axis\nl 3 2#again\n# l 1 3\n", {});
+  EXPECT_EQ(r.points.size(), 3u);
+  EXPECT_EQ(r.segments.size(), 2u);
+  ASSERT_EQ(r.chains.size(), 1u);
+  EXPECT_EQ(r.chains[0].size(), 3u);
+  EXPECT_EQ(pointer_of_error("v 0 0 0\nv 1 0 0\nl 1 # 2\n"), "parse-error /line/3");
+}
+
 TEST(ObjPolylines, ErrorsNameTheLine) {
   EXPECT_EQ(pointer_of_error("v 0 0 0\nv 1 x 0\n"), "parse-error /line/2");
   EXPECT_EQ(pointer_of_error("v 0 0\n"), "parse-error /line/1");
