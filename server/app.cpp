@@ -57,6 +57,18 @@ bool has_body(const httplib::Request& req) {
          req.get_header_value<uint64_t>("Content-Length") > 0;
 }
 
+/// The body's length is ambiguous (RFC 9112 6.3): Content-Length given with differing
+/// values, or together with Transfer-Encoding. Such a request is refused, never guessed at.
+std::optional<std::string> ambiguous_framing(const httplib::Request& req) {
+  const std::size_t lengths = req.get_header_value_count("Content-Length");
+  for (std::size_t i = 1; i < lengths; ++i)
+    if (req.get_header_value("Content-Length", i) != req.get_header_value("Content-Length", 0))
+      return "the request has conflicting Content-Length headers";
+  if (lengths > 0 && req.has_header("Transfer-Encoding"))
+    return "the request has both Content-Length and Transfer-Encoding";
+  return std::nullopt;
+}
+
 std::string utc_now() {
   const auto now = std::chrono::system_clock::now();
   const auto t = std::chrono::system_clock::to_time_t(now);
@@ -286,6 +298,11 @@ httplib::Server::HandlerResponse App::Impl::pre_routing(const httplib::Request& 
     res.set_header("WWW-Authenticate", "Bearer realm=\"sketchlift\"");
     return reject(std::make_exception_ptr(
         Unauthorized("this server requires an 'Authorization: Bearer <api key>' header")));
+  }
+  if (const auto why = ambiguous_framing(req)) {
+    res.set_header("Connection", "close");  // where the body ends is unknown: never read on
+    answer_problem(res, std::make_exception_ptr(api::ParseError("", *why)));
+    return HR::Handled;
   }
   if (req.get_header_value<uint64_t>("Content-Length") > settings.body_limit) {
     return reject(std::make_exception_ptr(api::TooLarge(

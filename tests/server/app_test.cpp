@@ -363,6 +363,28 @@ TEST_F(AppTest, BodyOverLimitIs413Problem) {
   expect_alive(*server);
 }
 
+TEST_F(AppTest, AmbiguousBodyLengthIs400AndNeverReachesTheSolver) {
+  auto server = start(test_settings());
+  const std::string two_lengths =
+      "POST /v1/echo HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+      "Content-Length: 2\r\nContent-Length: 7\r\n\r\n{}";
+  const std::string reply = raw_exchange(server->port(), two_lengths);
+  EXPECT_EQ(reply.rfind("HTTP/1.1 400", 0), 0u) << reply;
+  EXPECT_NE(reply.find("conflicting Content-Length"), std::string::npos) << reply;
+  EXPECT_NE(reply.find("application/problem+json"), std::string::npos);
+  const std::string both =
+      "POST /v1/echo HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+      "Content-Length: 2\r\nTransfer-Encoding: chunked\r\n\r\n2\r\n{}\r\n0\r\n\r\n";
+  const std::string reply2 = raw_exchange(server->port(), both);
+  EXPECT_EQ(reply2.rfind("HTTP/1.1 400", 0), 0u) << reply2;
+  // The same value twice is not ambiguous.
+  const std::string same =
+      "POST /v1/echo HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+      "Content-Length: 2\r\nContent-Length: 2\r\nConnection: close\r\n\r\n{}";
+  EXPECT_EQ(raw_exchange(server->port(), same).rfind("HTTP/1.1 200", 0), 0u);
+  expect_alive(*server);
+}
+
 TEST_F(AppTest, AdmissionFullAnswers503WithRetryAfterWhileLivezAnswers) {
   Settings s = test_settings();
   s.max_concurrent_solves = 1;
