@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "core/geometry/exact_rescale.h"
 #include "core/mesh/mesh_checks.h"
 #include "core/mesh/quad_quality.h"
 #include "core/mesh/untangle.h"
@@ -298,11 +299,46 @@ void drop_cycles(Quadrangulation& result, std::vector<std::vector<int>>& segment
   result.patches = std::move(kept_patches);
 }
 
-}  // namespace
+/// The network scaled by 2^k (exact): its curves and the lengths among the options.
+CurveNetwork scaled_network(const CurveNetwork& input, int k) {
+  CurveNetwork out = input;
+  for (Curve& c : out.curves)
+    for (Vec3& p : c.points) p = geometry::scaled(p, k);
+  return out;
+}
 
+/// Maps every length of `result` back by 2^k (exact).
+void scale_result(Quadrangulation& result, int k) {
+  for (Vec3& v : result.mesh.vertices) v = geometry::scaled(v, k);
+  for (CycleReport& c : result.cycles)
+    for (Vec3& p : c.boundary) p = geometry::scaled(p, k);
+  for (Curve& c : result.network.curves)
+    for (Vec3& p : c.points) p = geometry::scaled(p, k);
+}
+
+Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const QuadrangulateOptions& options,
+                                       const Deadline& deadline);
+
+}  // namespace
 
 Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOptions& options,
                               const Deadline& deadline) {
+  std::vector<Polyline3> lines;
+  lines.reserve(input.curves.size());
+  for (const Curve& c : input.curves) lines.push_back(c.points);
+  const int k = geometry::rescale_exponent(geometry::max_abs_coordinate(lines));
+  if (k == 0) return quadrangulate_at_scale(input, options, deadline);
+  QuadrangulateOptions unit = options;
+  if (unit.edge_length > 0) unit.edge_length = std::ldexp(unit.edge_length, -k);
+  Quadrangulation result = quadrangulate_at_scale(scaled_network(input, -k), unit, deadline);
+  scale_result(result, k);
+  return result;
+}
+
+namespace {
+
+Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const QuadrangulateOptions& options,
+                                       const Deadline& deadline) {
   StageTimer timer{options};
   Quadrangulation result;
 
@@ -858,5 +894,7 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
   timer.done("meshing");
   return result;
 }
+
+}  // namespace
 
 }  // namespace sketchlift::quad

@@ -99,6 +99,31 @@ TEST(Quadrangulate, UnitSquareFromFourCurves) {
   EXPECT_EQ(q.irregular_vertices, 0);
 }
 
+TEST(Quadrangulate, EveryScaleGivesTheSameMesh) {
+  // The geometry is scale-free: 1e-300 and 1e300 squares mesh as the unit square does,
+  // vertex for vertex (scaled), with and without given cycles.
+  QuadrangulateOptions opt;
+  opt.edge_length = 0.1;
+  const Quadrangulation unit = quadrangulate(unit_square(), opt, Deadline::never());
+  for (double scale : {1e-300, 1e-30, 1e30, 1e300}) {
+    for (bool found : {false, true}) {
+      CurveNetwork net = unit_square();
+      for (Curve& c : net.curves)
+        for (Vec3& p : c.points) p *= scale;
+      if (found) net.cycles.clear();
+      QuadrangulateOptions scaled = opt;
+      scaled.edge_length = 0.1 * scale;
+      const Quadrangulation q = quadrangulate(net, scaled, Deadline::never());
+      ASSERT_EQ(q.mesh.vertices.size(), unit.mesh.vertices.size()) << scale;
+      ASSERT_EQ(q.mesh.faces.size(), unit.mesh.faces.size()) << scale;
+      EXPECT_TRUE(q.watertight);
+      if (found) continue;  // found cycles may start elsewhere; the counts above still hold
+      for (std::size_t v = 0; v < q.mesh.vertices.size(); ++v)
+        EXPECT_LT((q.mesh.vertices[v] / scale - unit.mesh.vertices[v]).norm(), 1e-12) << scale;
+    }
+  }
+}
+
 TEST(Quadrangulate, ThinRectangleIsStillFourSided) {
   // 100 x 1 from four curves: default h = diag / 50 = 2.0001, so 50 x 1 quads.
   CurveNetwork n;
