@@ -103,6 +103,29 @@ struct PlaneFrame {
   Vec2 operator()(const Vec3& x) const { return {x.dot(u), x.dot(v)}; }
 };
 
+/// A hole lies on its face: no hole sample is farther from the outer loop's mean plane than
+/// the outer loop itself reaches, plus half the outer loop's bounding-box diagonal (a dome's
+/// hole may rise above its rim; a hole floating beside the face may not).
+void check_hole_on_face(const Polyline3& outer, const Polyline3& hole, const std::string& where,
+                        int hole_cycle, int outer_cycle) {
+  const Vec3 normal = vector_area(outer);
+  if (!(normal.norm() > 0)) return;  // a degenerate outer loop fails elsewhere
+  const Vec3 n = normal.normalized();
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& x : outer) centre += x;
+  centre /= static_cast<double>(outer.size());
+  double reach = 0;
+  for (const Vec3& x : outer) reach = std::max(reach, std::abs(n.dot(x - centre)));
+  const double allowed = reach + 0.5 * diagonal(outer);
+  for (const Vec3& x : hole) {
+    const double off = std::abs(n.dot(x - centre));
+    if (off > allowed)
+      throw InvalidInput(where, "cycle " + std::to_string(hole_cycle) + " lies " + std::to_string(off) +
+                                    " off the plane of its outer cycle " + std::to_string(outer_cycle) +
+                                    " (at most " + std::to_string(allowed) + "): a hole must lie on its face");
+  }
+}
+
 /// Even-odd point in polygon (2D).
 bool inside(const Vec2& p, const std::vector<Vec2>& poly) {
   bool in = false;
@@ -773,6 +796,8 @@ BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vect
     for (const Vec2& x : hole)
       if (!inside(x, outer))
         throw InvalidInput(at(k, 1), "cycle " + std::to_string(h) + " is not inside its outer cycle " + std::to_string(o));
+    check_hole_on_face(boundary[static_cast<size_t>(o)].points, boundary[static_cast<size_t>(h)].points,
+                       at(k, 1), h, o);
     // A hole touching its outer loop or another hole (a sample of one within 1e-6 of the
     // face's diagonal of a sample of the other) would make the bridged cycle visit a point
     // twice more than its bridges do.

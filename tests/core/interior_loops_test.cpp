@@ -434,6 +434,29 @@ TEST(InteriorLoopsNetwork, SquareWithHoleMeshesAsOneFace) {
   EXPECT_EQ(patches0, 5);
 }
 
+TEST(InteriorLoopsNetwork, AHoleOffItsFacesPlaneIsInvalidInput) {
+  // The square hole of SquareWithHoleMeshesAsOneFace, lifted 5 units off the face.
+  CurveNetwork net;
+  net.cycles.push_back(square_curves(net, "o", 0, 0, 3, 3));
+  net.cycles.push_back(square_curves(net, "h", 1, 1, 2, 2));
+  for (std::size_t c = 4; c < 8; ++c)
+    for (Vec3& p : net.curves[c].points) p.z() += 5.0;
+  net.holes = {{0, 1}};
+  try {
+    quadrangulate(net, {}, Deadline::never());
+    FAIL() << "a floating hole was meshed";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.where().front().pointer, "/holes/0/1");
+    EXPECT_NE(std::string(e.what()).find("must lie on its face"), std::string::npos) << e.what();
+  }
+  // Lifted by a tenth of the face's size (a gently domed face), it still meshes.
+  for (std::size_t c = 4; c < 8; ++c)
+    for (Vec3& p : net.curves[c].points) p.z() -= 5.0 - 0.3;
+  QuadrangulateOptions o;
+  o.edge_length = 0.1;
+  EXPECT_NO_THROW(quadrangulate(net, o, Deadline::never()));
+}
+
 TEST(InteriorLoopsNetwork, FilledHoleWeldsWithItsFace) {
   CurveNetwork net;
   net.cycles.push_back(square_curves(net, "o", 0, 0, 3, 3));
