@@ -14,7 +14,7 @@ function(sketchlift_add_tests dir)
     target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
     target_compile_definitions(${name} PRIVATE
       SKETCHLIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      SKETCHLIFT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+      SKETCHLIFT_SHARED_DATA="${PROJECT_SOURCE_DIR}/tests/data"
       SKETCHLIFT_BINARY_DIR="${PROJECT_BINARY_DIR}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endforeach()
