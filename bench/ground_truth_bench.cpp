@@ -1,4 +1,4 @@
-// The ground-truth suite (thesis 4.5.2 / 5.8): every humanoid rig of ../shared/data/rigs in
+// The ground-truth suite (thesis 4.5.2 / 5.8): every humanoid rig of tests/data/rigs in
 // every library pose (core/rig/pose_library.h) seen from the front, three-quarter and side,
 // generated at run time: the contour drawing (SVG), the skeleton in the drawing frame (the
 // build-canvas input and the pose-from-gesture answer) and the pose itself.

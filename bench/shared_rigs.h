@@ -1,4 +1,4 @@
-// bench/shared_rigs.h — the rigs of ../shared/data/rigs for the benchmarks.
+// bench/shared_rigs.h — the rigs of tests/data/rigs for the benchmarks.
 #pragma once
 #include <fstream>
 #include <sstream>
@@ -9,7 +9,7 @@
 
 namespace sketchlift::bench {
 
-/// Reads ../shared/data/rigs/<file>; throws when the file is missing.
+/// Reads tests/data/rigs/<file>; throws when the file is missing.
 inline rig::Rig shared_rig(const std::string& file) {
   const std::string path = std::string(SKETCHLIFT_SHARED_DATA) + "/rigs/" + file;
   std::ifstream in(path, std::ios::binary);

@@ -20,3 +20,13 @@ if(NODE_PROGRAM AND EXISTS ${REDOCLY})
 else()
   message(WARNING "node or tools/node_modules missing: OpenAPI lint and contract tests skipped")
 endif()
+
+# A clone of the repository without the sibling shared/ folder builds and passes the tests that
+# read real inputs (tests/data). Runs alone: it builds while other tests would run.
+find_program(GIT_PROGRAM git)
+if(GIT_PROGRAM AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  add_test(NAME standalone_clone
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/contract/standalone_clone_test.sh
+            ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(standalone_clone PROPERTIES RUN_SERIAL TRUE TIMEOUT 1800)
+endif()

@@ -91,7 +91,7 @@ TEST(ObjPolylines, WritesQuadMeshesOneBased) {
             "# sketchlift quad mesh\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0.123456789\nf 1 2 3 4\n");
 }
 
-/// README table of ../shared/data/networks: points, segments, junctions, open ends.
+/// README table of tests/data/networks: points, segments, junctions, open ends.
 struct NetworkRow {
   const char* file;
   std::size_t points, segments;

@@ -19,7 +19,7 @@ inline std::string read_file(const std::string& path) {
   return s.str();
 }
 
-/// The bytes of ../shared/data/rigs/<file>.
+/// The bytes of tests/data/rigs/<file>.
 inline std::string shared_rig_bytes(const std::string& file) {
   return read_file(std::string(SKETCHLIFT_SHARED_DATA) + "/rigs/" + file);
 }

@@ -1,4 +1,4 @@
-// The shared sketched curve networks (../shared/data/networks, OBJ) through OBJ parsing,
+// The shared sketched curve networks (tests/data/networks, OBJ) through OBJ parsing,
 // cycle finding and quadrangulation: the fast ones only (< ~3 s each on the 2-core VM; the
 // full set with timings is in docs/design/networks.md).
 #include <gtest/gtest.h>

@@ -756,7 +756,7 @@ TEST(SvgErrors, PointerAndOptionsValidation) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The real drawings in ../shared/data/drawings.
+// The real drawings in tests/data/drawings.
 
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
