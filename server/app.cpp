@@ -1,10 +1,5 @@
 #include "server/app.h"
 
-// Eigen must precede httplib.h: httplib leaks a `_res` macro that breaks Eigen headers.
-#include <Eigen/Core>
-#include <httplib.h>
-#undef _res
-
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -17,10 +12,12 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "api/errors.h"
 #include "server/access_policy.h"
 #include "server/admission.h"
+#include "server/http_server.h"
 #include "server/metrics.h"
 #include "server/problem.h"
 #include "server/request_id.h"
@@ -32,6 +29,12 @@ using Clock = std::chrono::steady_clock;
 
 constexpr std::string_view kProblemType = "application/problem+json";
 constexpr std::string_view kOtherRoute = "other";
+/// Connections the kernel queues for accept() on the main port (nginx's default).
+constexpr int kListenBacklog = 511;
+/// Threads of the probe listener: kubelet's readiness and liveness probes plus a scraper.
+constexpr std::size_t kProbeThreads = 4;
+/// Read, write and keep-alive timeout of the probe listener, in seconds.
+constexpr int kProbeTimeoutSeconds = 2;
 
 /// What the pre-routing step learnt about the request being served on this thread.
 /// httplib serves one request at a time per worker thread, from pre-routing to logger,
@@ -97,6 +100,25 @@ std::exception_ptr transport_error(int status) {
   return std::make_exception_ptr(std::runtime_error("httplib status " + std::to_string(status)));
 }
 
+HttpServer::Options connection_options(const Settings& s) {
+  HttpServer::Options o;
+  o.workers = s.effective_threads();
+  o.max_connections = s.max_connections;
+  o.header_timeout = std::chrono::duration<double>(s.header_timeout_seconds);
+  o.keep_alive_timeout = std::chrono::duration<double>(s.keep_alive_seconds);
+  o.keep_alive_max_requests = s.keep_alive_max_requests;
+  o.read_timeout = std::chrono::duration<double>(s.read_timeout_seconds);
+  o.write_timeout = std::chrono::duration<double>(s.write_timeout_seconds);
+  return o;
+}
+
+/// SO_REUSEADDR only: httplib's default also sets SO_REUSEPORT, which lets a second
+/// server bind the same port silently and share its traffic.
+void reuse_address_only(socket_t sock) {
+  int yes = 1;
+  setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof yes);
+}
+
 }  // namespace
 
 struct App::Impl {
@@ -106,7 +128,8 @@ struct App::Impl {
         admission(settings.effective_max_concurrent(), settings.queue_size),
         cors(split_origins(settings.cors_origins)),
         log(std::make_shared<spdlog::logger>("sketchlift",
-                                             std::make_shared<spdlog::sinks::stderr_sink_mt>())) {
+                                             std::make_shared<spdlog::sinks::stderr_sink_mt>())),
+        http(connection_options(settings)) {
     log->set_pattern("%v");
     log->set_level(spdlog::level::from_str(settings.log_level));
     routes["/livez"] = {"GET, HEAD", true};
@@ -115,9 +138,13 @@ struct App::Impl {
     routes["/openapi.yaml"] = {"GET, HEAD", false};
     for (const auto& [path, endpoint] : endpoints) routes[path] = {"POST", false};
     configure();
+    configure_probes();
   }
 
   void configure();
+  void configure_probes();
+  void add_probe_routes(httplib::Server& server);
+  void add_error_handlers(httplib::Server& server);
   httplib::Server::HandlerResponse pre_routing(const httplib::Request& req, httplib::Response& res);
   void answer_problem(httplib::Response& res, std::exception_ptr error);
   void serve_endpoint(const Endpoint& endpoint, const std::string& body, const httplib::Request& req,
@@ -143,21 +170,17 @@ struct App::Impl {
   CorsPolicy cors;
   Metrics metrics;
   std::shared_ptr<spdlog::logger> log;
-  httplib::Server http;
+  HttpServer http;             ///< the main port: routes, limits, solves
+  httplib::Server probe_http;  ///< GET /livez /readyz /metrics on --probe-port, own threads
+  int probe_bound = -1;
+  std::thread probe_thread;
   std::atomic<bool> draining{false};
   std::atomic<bool> cancel{false};
 };
 
 void App::Impl::configure() {
-  const std::size_t threads = settings.effective_threads();
-  http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
   http.set_payload_max_length(settings.body_limit);
-  // SO_REUSEADDR only: httplib's default also sets SO_REUSEPORT, which lets a second
-  // server bind the same port silently and share its traffic.
-  http.set_socket_options([](socket_t sock) {
-    int yes = 1;
-    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof yes);
-  });
+  http.set_socket_options(reuse_address_only);
   const auto micros = [](double seconds) {
     return std::chrono::microseconds(static_cast<long long>(seconds * 1e6));
   };
@@ -169,20 +192,7 @@ void App::Impl::configure() {
   http.set_pre_routing_handler(
       [this](const httplib::Request& req, httplib::Response& res) { return pre_routing(req, res); });
 
-  http.Get("/livez", [](const httplib::Request&, httplib::Response& res) {
-    res.set_content("{\"status\":\"alive\"}", "application/json");
-  });
-  http.Get("/readyz", [this](const httplib::Request&, httplib::Response& res) {
-    if (draining) {
-      answer_problem(res, std::make_exception_ptr(Overloaded("the server is shutting down")));
-      return;
-    }
-    res.set_content("{\"status\":\"ready\"}", "application/json");
-  });
-  http.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
-    res.set_content(metrics.render(admission.running(), admission.waiting()),
-                    "text/plain; version=0.0.4; charset=utf-8");
-  });
+  add_probe_routes(http);
   http.Get("/openapi.yaml", [this](const httplib::Request&, httplib::Response& res) {
     std::ifstream file(settings.effective_openapi_path(), std::ios::binary);
     if (!file) {
@@ -225,9 +235,32 @@ void App::Impl::configure() {
     });
   }
 
+  add_error_handlers(http);
+  http.set_logger(
+      [this](const httplib::Request& req, const httplib::Response& res) { log_request(req, res); });
+}
+
+void App::Impl::add_probe_routes(httplib::Server& server) {
+  server.Get("/livez", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content("{\"status\":\"alive\"}", "application/json");
+  });
+  server.Get("/readyz", [this](const httplib::Request&, httplib::Response& res) {
+    if (draining) {
+      answer_problem(res, std::make_exception_ptr(Overloaded("the server is shutting down")));
+      return;
+    }
+    res.set_content("{\"status\":\"ready\"}", "application/json");
+  });
+  server.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
+    res.set_content(metrics.render(admission.running(), admission.waiting()),
+                    "text/plain; version=0.0.4; charset=utf-8");
+  });
+}
+
+void App::Impl::add_error_handlers(httplib::Server& server) {
   // httplib calls the error handler for every status >= 400, also for the problems we
   // wrote ourselves; only fill in the ones httplib produced with an empty body.
-  http.set_error_handler(httplib::Server::HandlerWithResponse(
+  server.set_error_handler(httplib::Server::HandlerWithResponse(
       [this](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
     ensure_state(req, res);
@@ -237,13 +270,44 @@ void App::Impl::configure() {
     if (status >= 400 && status != res.status && res.status == 500) res.status = status;
     return httplib::Server::HandlerResponse::Handled;
   }));
-  http.set_exception_handler(
+  server.set_exception_handler(
       [this](const httplib::Request& req, httplib::Response& res, std::exception_ptr error) {
         ensure_state(req, res);
         answer_problem(res, error);
       });
-  http.set_logger(
-      [this](const httplib::Request& req, const httplib::Response& res) { log_request(req, res); });
+}
+
+// The probe listener has its own few threads, short timeouts and only the probe routes, so
+// no number of slow or busy connections on the main port delays an orchestrator's probe.
+// Its requests are neither logged nor counted in /metrics (probes every few seconds would
+// drown the access log); it is meant for the cluster network, not for clients.
+void App::Impl::configure_probes() {
+  if (settings.probe_port < 0) return;
+  probe_http.new_task_queue = [] { return new httplib::ThreadPool(kProbeThreads); };
+  probe_http.set_socket_options(reuse_address_only);
+  probe_http.set_read_timeout(kProbeTimeoutSeconds);
+  probe_http.set_write_timeout(kProbeTimeoutSeconds);
+  probe_http.set_keep_alive_timeout(kProbeTimeoutSeconds);
+  probe_http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+    t_state = RequestState{&req, request_id_for(req.get_header_value("X-Request-Id")),
+                           req.path, Clock::now()};
+    res.set_header("X-Request-Id", t_state.id);
+    if (req.path != "/livez" && req.path != "/readyz" && req.path != "/metrics") {
+      answer_problem(res, std::make_exception_ptr(NotFound(
+                              "the probe port serves only /livez, /readyz and /metrics")));
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    if (req.method != "GET" && req.method != "HEAD") {
+      res.set_header("Allow", "GET, HEAD");
+      res.set_header("Connection", "close");
+      answer_problem(res, std::make_exception_ptr(MethodNotAllowed(
+                              req.method + " is not allowed on " + req.path + "; use GET, HEAD")));
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+  add_probe_routes(probe_http);
+  add_error_handlers(probe_http);
 }
 
 void App::Impl::set_cors_headers(const httplib::Request& req, httplib::Response& res) const {
@@ -369,6 +433,7 @@ void App::Impl::log_request(const httplib::Request& req, const httplib::Response
       known ? std::chrono::duration<double>(Clock::now() - t_state.start).count() : 0.0;
   const std::string route = known ? t_state.route : std::string(kOtherRoute);
   metrics.record_request(route, res.status, seconds);
+  if (res.get_header_value("Connection") == "close") HttpServer::close_after_response();
   if (log->should_log(spdlog::level::info)) {
     nlohmann::ordered_json line{{"time", utc_now()},
                                 {"level", "info"},
@@ -391,14 +456,46 @@ App::App(Settings settings, EndpointTable endpoints)
 
 App::~App() = default;
 
-int App::bind() {
-  if (impl_->settings.port == 0) return impl_->http.bind_to_any_port(impl_->settings.host);
-  return impl_->http.bind_to_port(impl_->settings.host, impl_->settings.port)
-             ? impl_->settings.port
-             : -1;
+namespace {
+
+/// Binds `server` to host:port (0: any free port); the bound port or -1.
+int bind_server(httplib::Server& server, const std::string& host, int port) {
+  if (port == 0) return server.bind_to_any_port(host);
+  return server.bind_to_port(host, port) ? port : -1;
 }
 
-bool App::listen() { return impl_->http.listen_after_bind(); }
+}  // namespace
+
+int App::bind() {
+  const Settings& s = impl_->settings;
+  const int port = bind_server(impl_->http, s.host, s.port);
+  if (port < 0) return -1;
+  impl_->http.set_listen_backlog(kListenBacklog);
+  if (s.probe_port >= 0) {
+    impl_->probe_bound = bind_server(impl_->probe_http, s.host, s.probe_port);
+    if (impl_->probe_bound < 0) return -1;
+  }
+  return port;
+}
+
+int App::probe_port() const { return impl_->probe_bound; }
+
+bool App::listen() {
+  httplib::Server& probes = impl_->probe_http;
+  if (impl_->probe_bound >= 0) {
+    impl_->probe_thread = std::thread([&probes] { probes.listen_after_bind(); });
+    // stop() is a no-op before listening has begun: wait for it, so that it cannot miss.
+    for (int i = 0; i < 5000 && !probes.is_running(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  const bool served = impl_->http.listen_after_bind();
+  impl_->http.finish_connections();
+  if (impl_->probe_thread.joinable()) {
+    probes.stop();
+    impl_->probe_thread.join();
+  }
+  return served;
+}
 
 void App::begin_drain() {
   impl_->draining = true;

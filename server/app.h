@@ -19,10 +19,13 @@ class App {
   App(const App&) = delete;
   App& operator=(const App&) = delete;
 
-  /// Binds settings.host:settings.port (port 0: any free port). Returns the bound port,
-  /// or -1 when binding failed.
+  /// Binds settings.host:settings.port (port 0: any free port), and the probe listener
+  /// when settings.probe_port >= 0. Returns the bound main port, or -1 when either
+  /// binding failed.
   int bind();
-  /// Serves on the bound socket until shutdown(); blocks. False if it could not serve.
+  /// The bound probe port, or -1 when there is no probe listener.
+  int probe_port() const;
+  /// Serves on the bound sockets until shutdown(); blocks. False if it could not serve.
   bool listen();
 
   /// Starts draining: /readyz answers 503 and new solves are refused with 503 +

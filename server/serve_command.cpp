@@ -34,7 +34,9 @@ int serve(const Settings& settings) {
   App app(settings, default_endpoints());
   const int port = app.bind();
   if (port < 0) {
-    std::cerr << "sketchlift: cannot listen on " << settings.host << ':' << settings.port << '\n';
+    std::cerr << "sketchlift: cannot listen on " << settings.host << ':' << settings.port;
+    if (settings.probe_port >= 0) std::cerr << " and probe port " << settings.probe_port;
+    std::cerr << '\n';
     return 1;
   }
   struct sigaction action {};
@@ -43,7 +45,9 @@ int serve(const Settings& settings) {
   sigaction(SIGTERM, &action, nullptr);
   sigaction(SIGINT, &action, nullptr);
   std::cerr << "{\"level\":\"info\",\"message\":\"listening\",\"host\":\"" << settings.host
-            << "\",\"port\":" << port << "}\n";
+            << "\",\"port\":" << port;
+  if (app.probe_port() >= 0) std::cerr << ",\"probe_port\":" << app.probe_port();
+  std::cerr << "}\n";
 
   std::atomic<bool> done{false};
   std::thread watcher([&] {

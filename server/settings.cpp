@@ -31,6 +31,9 @@ void add_settings_options(CLI::App& cmd, Settings& s) {
       ->envname("SKETCHLIFT_HOST")->capture_default_str();
   cmd.add_option("--port", s.port, "TCP port (0: any free port)")
       ->envname("SKETCHLIFT_PORT")->check(CLI::Range(0, 65535))->capture_default_str();
+  cmd.add_option("--probe-port", s.probe_port,
+                 "port of the probe listener (GET /livez /readyz /metrics only; -1: off, 0: any)")
+      ->envname("SKETCHLIFT_PROBE_PORT")->check(CLI::Range(-1, 65535))->capture_default_str();
   cmd.add_option("--threads", s.threads, "HTTP worker threads (0: derived from solves + queue)")
       ->envname("SKETCHLIFT_THREADS")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd.add_option("--max-concurrent-solves", s.max_concurrent_solves,
@@ -47,6 +50,12 @@ void add_settings_options(CLI::App& cmd, Settings& s) {
   cmd.add_option("--max-deadline", s.max_deadline_seconds,
                  "largest options.max_seconds honoured, in seconds")
       ->envname("SKETCHLIFT_MAX_DEADLINE")->check(positive)->capture_default_str();
+  cmd.add_option("--header-timeout", s.header_timeout_seconds,
+                 "seconds from a request's first byte until its headers must be complete")
+      ->envname("SKETCHLIFT_HEADER_TIMEOUT")->check(positive)->capture_default_str();
+  cmd.add_option("--max-connections", s.max_connections,
+                 "open client connections; past it the longest-idle one is closed")
+      ->envname("SKETCHLIFT_MAX_CONNECTIONS")->check(positive)->capture_default_str();
   cmd.add_option("--read-timeout", s.read_timeout_seconds, "socket read timeout in seconds")
       ->envname("SKETCHLIFT_READ_TIMEOUT")->check(positive)->capture_default_str();
   cmd.add_option("--write-timeout", s.write_timeout_seconds, "socket write timeout in seconds")

@@ -16,12 +16,18 @@ namespace sketchlift::server {
 struct Settings {
   std::string host = "127.0.0.1";          ///< --host, SKETCHLIFT_HOST
   int port = 8080;                         ///< --port, SKETCHLIFT_PORT (0: any free port)
+  /// --probe-port, SKETCHLIFT_PROBE_PORT: a second listener on --host with its own two
+  /// threads that serves only GET /livez, /readyz and /metrics, so orchestrator probes never
+  /// wait behind the main port's workers (-1: off, 0: any free port).
+  int probe_port = -1;
   std::size_t threads = 0;                 ///< --threads: HTTP worker threads (0: derived, see effective_threads)
   std::size_t max_concurrent_solves = 0;   ///< --max-concurrent-solves (0: hardware cores)
   std::size_t queue_size = 16;             ///< --queue-size: solves allowed to wait for a slot
   std::size_t body_limit = 32u << 20;      ///< --body-limit bytes (32 MiB)
   double default_deadline_seconds = 30;    ///< --deadline: compute deadline per request
   double max_deadline_seconds = 300;       ///< --max-deadline: cap for options.max_seconds
+  double header_timeout_seconds = 5;       ///< --header-timeout: request line + headers must arrive within this
+  std::size_t max_connections = 512;       ///< --max-connections: open client connections (past it the idlest is closed)
   double read_timeout_seconds = 10;        ///< --read-timeout (socket read)
   double write_timeout_seconds = 10;       ///< --write-timeout (socket write)
   int keep_alive_seconds = 5;              ///< --keep-alive-timeout (idle keep-alive connection)

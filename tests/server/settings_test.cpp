@@ -71,5 +71,24 @@ TEST(SettingsTest, SplitOriginsTrimsAndDropsEmpties) {
   EXPECT_TRUE(split_origins("").empty());
 }
 
+TEST(SettingsTest, ProbePortHeaderDeadlineAndConnectionCap) {
+  const Settings defaults = parse({});
+  EXPECT_EQ(defaults.probe_port, -1);
+  EXPECT_EQ(defaults.header_timeout_seconds, 5);
+  EXPECT_EQ(defaults.max_connections, 512u);
+  ::setenv("SKETCHLIFT_PROBE_PORT", "8081", 1);
+  ::setenv("SKETCHLIFT_MAX_CONNECTIONS", "64", 1);
+  const Settings env = parse({"--header-timeout", "2.5"});
+  ::unsetenv("SKETCHLIFT_PROBE_PORT");
+  ::unsetenv("SKETCHLIFT_MAX_CONNECTIONS");
+  EXPECT_EQ(env.probe_port, 8081);
+  EXPECT_EQ(env.max_connections, 64u);
+  EXPECT_EQ(env.header_timeout_seconds, 2.5);
+  EXPECT_EQ(parse({"--probe-port", "0"}).probe_port, 0);
+  EXPECT_THROW(parse({"--probe-port", "-2"}), CLI::ValidationError);
+  EXPECT_THROW(parse({"--header-timeout", "0"}), CLI::ValidationError);
+  EXPECT_THROW(parse({"--max-connections", "0"}), CLI::ValidationError);
+}
+
 }  // namespace
 }  // namespace sketchlift::server

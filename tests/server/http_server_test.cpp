@@ -1,0 +1,195 @@
+// server/http_server.h through the App: pipelining, slow clients off the workers, the
+// header deadline and the connection cap.
+#include "tests/server/test_server.h"
+
+#include <poll.h>
+
+#include <atomic>
+#include <chrono>
+#include <regex>
+#include <vector>
+
+namespace sketchlift::server::testing {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+EndpointTable echo_endpoints() {
+  EndpointTable t;
+  t["/v1/echo"] = [](std::string_view body, std::string_view, const api::RequestContext& ctx) {
+    return api::Encoded{"echo:" + std::string(body), std::string(api::media_type(ctx.format))};
+  };
+  return t;
+}
+
+/// A loopback connection to `port` that has sent `bytes`; -1 on failure.
+int open_sent(int port, const std::string& bytes) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (fd < 0 || ::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 ||
+      ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(bytes.size())) {
+    if (fd >= 0) ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+/// Reads what arrives within `wait`; sets `closed` when the peer closed the connection.
+std::string read_some(int fd, std::chrono::milliseconds wait, bool& closed) {
+  std::string got;
+  closed = false;
+  const auto until = Clock::now() + wait;
+  char buf[4096];
+  while (Clock::now() < until) {
+    pollfd p{fd, POLLIN, 0};
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now());
+    if (::poll(&p, 1, static_cast<int>(std::max<long long>(left.count(), 0))) <= 0) break;
+    const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+    if (n <= 0) {
+      closed = true;
+      break;
+    }
+    got.append(buf, static_cast<std::size_t>(n));
+  }
+  return got;
+}
+
+/// True once the server has closed `fd`, waiting at most `wait`.
+bool closed_within(int fd, std::chrono::milliseconds wait) {
+  bool closed = false;
+  const auto until = Clock::now() + wait;
+  while (!closed && Clock::now() < until) read_some(fd, 50ms, closed);
+  return closed;
+}
+
+std::vector<std::string> statuses(const std::string& replies) {
+  std::vector<std::string> out;
+  const std::regex status("HTTP/1\\.1 (\\d{3}) ");
+  for (std::sregex_iterator it(replies.begin(), replies.end(), status), end; it != end; ++it)
+    out.push_back((*it)[1]);
+  return out;
+}
+
+TEST(HttpServerTest, PipelinedRequestsInOneWriteAreAllAnsweredInOrder) {
+  TestServer server(test_settings(), echo_endpoints());
+  const std::string reply = raw_exchange(
+      server.port(),
+      "GET /livez HTTP/1.1\r\nHost: x\r\n\r\n"
+      "POST /v1/echo HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+      "Content-Length: 7\r\n\r\n{\"a\":1}"
+      "GET /readyz HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+  EXPECT_EQ(statuses(reply), (std::vector<std::string>{"200", "200", "200"})) << reply;
+  const auto alive = reply.find("\"alive\"");
+  const auto echo = reply.find("echo:{\"a\":1}");
+  const auto ready = reply.find("\"ready\"");
+  ASSERT_NE(echo, std::string::npos) << reply;
+  EXPECT_LT(alive, echo);
+  EXPECT_LT(echo, ready);
+  expect_alive(server);
+}
+
+// 200 connections trickling or stalling their headers wait on the epoll thread, not on the
+// 8 workers: /livez on the main port itself answers within 100 ms throughout.
+TEST(HttpServerTest, MainPortAnswersWithin100msWhile200SlowClientsHoldConnections) {
+  Settings s = test_settings();
+  s.threads = 8;
+  TestServer server(s, echo_endpoints());
+  std::vector<int> trickling, silent;
+  for (int i = 0; i < 200; ++i) {
+    const int fd = open_sent(server.port(), "GET /livez HTTP/1.1\r\nHost: x\r\n");
+    ASSERT_GE(fd, 0) << "connection " << i;
+    (i % 2 ? silent : trickling).push_back(fd);
+  }
+  std::atomic<bool> stop{false};
+  std::thread trickle([&] {
+    for (int n = 0; !stop; ++n) {
+      const std::string line = "X-Slow-" + std::to_string(n) + ": 1\r\n";
+      for (int fd : trickling) ::send(fd, line.data(), line.size(), MSG_NOSIGNAL);
+      std::this_thread::sleep_for(200ms);
+    }
+  });
+  auto c = server.client();
+  int answered = 0;
+  const auto until = Clock::now() + 2s;
+  while (Clock::now() < until) {
+    const auto start = Clock::now();
+    auto r = c.Get("/livez");
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    ASSERT_TRUE(r) << "request " << answered;
+    EXPECT_EQ(r->status, 200);
+    EXPECT_LT(ms, 100.0) << "request " << answered;
+    ++answered;
+    std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_GE(answered, 10);
+  stop = true;
+  trickle.join();
+  for (int fd : trickling) ::close(fd);
+  for (int fd : silent) ::close(fd);
+}
+
+// A request's headers must be complete within --header-timeout of its first byte, however
+// steadily they trickle; an idle keep-alive connection gets --keep-alive-timeout.
+TEST(HttpServerTest, HeaderDeadlineClosesTricklingAndSilentClients) {
+  Settings s = test_settings();
+  s.header_timeout_seconds = 0.5;
+  s.keep_alive_seconds = 30;
+  TestServer server(s, echo_endpoints());
+  const int silent = open_sent(server.port(), "GET /livez HTTP/1.1\r\n");
+  const int trickling = open_sent(server.port(), "GET /livez HTTP/1.1\r\n");
+  const int idle = open_sent(server.port(), "");
+  ASSERT_GE(silent, 0);
+  ASSERT_GE(trickling, 0);
+  ASSERT_GE(idle, 0);
+  bool trickle_closed = false;
+  const auto start = Clock::now();
+  for (int n = 0; n < 40 && !trickle_closed; ++n) {  // a header line every 100 ms, up to 4 s
+    const std::string line = "X-" + std::to_string(n) + ": 1\r\n";
+    if (::send(trickling, line.data(), line.size(), MSG_NOSIGNAL) < 0) break;
+    read_some(trickling, 100ms, trickle_closed);
+  }
+  const double trickle_s = std::chrono::duration<double>(Clock::now() - start).count();
+  EXPECT_TRUE(trickle_closed || closed_within(trickling, 1s));
+  EXPECT_LT(trickle_s, 3.0) << "the trickling client lasted " << trickle_s << " s";
+  EXPECT_TRUE(closed_within(silent, 3s));
+  bool idle_closed = false;
+  read_some(idle, 10ms, idle_closed);
+  EXPECT_FALSE(idle_closed) << "an idle connection has the keep-alive timeout, not the header one";
+  for (int fd : {silent, trickling, idle}) ::close(fd);
+  expect_alive(server);
+}
+
+// Past --max-connections the longest-idle connection is closed first, before one that is
+// sending a request.
+TEST(HttpServerTest, ConnectionCapShedsTheIdleConnectionFirst) {
+  Settings s = test_settings();
+  s.max_connections = 2;
+  s.keep_alive_seconds = 30;
+  TestServer server(s, echo_endpoints());
+  const int idle = open_sent(server.port(), "GET /livez HTTP/1.1\r\nHost: x\r\n\r\n");
+  ASSERT_GE(idle, 0);
+  bool closed = false;
+  ASSERT_EQ(statuses(read_some(idle, 500ms, closed)), std::vector<std::string>{"200"});
+  ASSERT_FALSE(closed);
+  const int partial = open_sent(server.port(), "GET /livez HTTP/1.1\r\n");
+  ASSERT_GE(partial, 0);
+  std::this_thread::sleep_for(100ms);  // both are waiting on the epoll thread now
+  const std::string reply = raw_exchange(server.port(), "GET /readyz HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+  EXPECT_EQ(statuses(reply), std::vector<std::string>{"200"}) << reply;
+  EXPECT_TRUE(closed_within(idle, 2s)) << "the idle connection was not shed";
+  bool partial_closed = false;
+  read_some(partial, 10ms, partial_closed);
+  EXPECT_FALSE(partial_closed) << "the connection sending a request was shed before the idle one";
+  const std::string rest = "\r\n";
+  ::send(partial, rest.data(), rest.size(), MSG_NOSIGNAL);
+  EXPECT_EQ(statuses(read_some(partial, 500ms, partial_closed)), std::vector<std::string>{"200"});
+  ::close(idle);
+  ::close(partial);
+}
+
+}  // namespace
+}  // namespace sketchlift::server::testing

@@ -1,0 +1,135 @@
+// The probe listener (--probe-port): its own threads, only the probe routes, and answers
+// while any number of slow clients hold the main port's workers.
+#include "tests/server/test_server.h"
+
+#include <atomic>
+#include <chrono>
+#include <vector>
+
+namespace sketchlift::server::testing {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+EndpointTable echo_endpoints() {
+  EndpointTable t;
+  t["/v1/echo"] = [](std::string_view body, std::string_view, const api::RequestContext& ctx) {
+    return api::Encoded{std::string(body), std::string(api::media_type(ctx.format))};
+  };
+  return t;
+}
+
+Settings probe_settings() {
+  Settings s = test_settings();
+  s.probe_port = 0;
+  return s;
+}
+
+httplib::Client probe_client(TestServer& server) {
+  httplib::Client c("127.0.0.1", server.app().probe_port());
+  c.set_connection_timeout(5);
+  c.set_read_timeout(5);
+  return c;
+}
+
+/// A loopback connection to `port` that has sent `bytes` (a request that never ends).
+int open_partial(int port, const std::string& bytes) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (fd < 0 || ::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 ||
+      ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(bytes.size())) {
+    if (fd >= 0) ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+TEST(ProbeListenerTest, ServesTheProbeRoutesAndNothingElse) {
+  TestServer server(probe_settings(), echo_endpoints());
+  ASSERT_GT(server.app().probe_port(), 0);
+  EXPECT_NE(server.app().probe_port(), server.port());
+  auto c = probe_client(server);
+  for (const char* path : {"/livez", "/readyz", "/metrics"}) {
+    auto r = c.Get(path);
+    ASSERT_TRUE(r) << path;
+    EXPECT_EQ(r->status, 200) << path;
+    EXPECT_FALSE(r->get_header_value("X-Request-Id").empty()) << path;
+  }
+  EXPECT_NE(c.Get("/metrics")->body.find("sketchlift_in_flight_solves 0"), std::string::npos);
+  expect_problem(c.Post("/v1/echo", "{}", "application/json"), 404, "not-found");
+  expect_problem(c.Get("/openapi.yaml"), 404, "not-found");
+  auto post = c.Post("/livez", "", "application/json");
+  expect_problem(post, 405, "method-not-allowed");
+  EXPECT_EQ(post->get_header_value("Allow"), "GET, HEAD");
+  // The main port still has every route.
+  auto main = server.client();
+  auto echo = main.Post("/v1/echo", "{}", "application/json");
+  ASSERT_TRUE(echo);
+  EXPECT_EQ(echo->status, 200);
+}
+
+TEST(ProbeListenerTest, OffByDefault) {
+  TestServer server(test_settings(), echo_endpoints());
+  EXPECT_EQ(server.app().probe_port(), -1);
+  expect_alive(server);
+}
+
+TEST(ProbeListenerTest, ReadyzOnTheProbePortTurns503WhileDraining) {
+  TestServer server(probe_settings(), echo_endpoints());
+  auto c = probe_client(server);
+  ASSERT_EQ(c.Get("/readyz")->status, 200);
+  server.app().begin_drain();
+  expect_problem(c.Get("/readyz"), 503, "overloaded");
+  EXPECT_EQ(c.Get("/livez")->status, 200);
+}
+
+// Issue 12: 200 slow connections on the main port, half trickling a header line every
+// 200 ms and half silent after a partial header. /livez on the probe port answers each time
+// within 100 ms (a behaviour bound, generous for loopback) for as long as they last.
+TEST(ProbeListenerTest, LivezAnswersWithin100msWhile200SlowClientsHoldTheMainPort) {
+  TestServer server(probe_settings(), echo_endpoints());
+  std::vector<int> trickling, silent;
+  for (int i = 0; i < 200; ++i) {
+    const int fd = open_partial(server.port(), "GET /livez HTTP/1.1\r\nHost: x\r\n");
+    ASSERT_GE(fd, 0) << "connection " << i;
+    (i % 2 ? silent : trickling).push_back(fd);
+  }
+  std::atomic<bool> stop{false};
+  std::thread trickle([&] {
+    for (int n = 0; !stop; ++n) {
+      const std::string line = "X-Slow-" + std::to_string(n) + ": 1\r\n";
+      for (int fd : trickling) ::send(fd, line.data(), line.size(), MSG_NOSIGNAL);
+      std::this_thread::sleep_for(200ms);
+    }
+  });
+
+  auto c = probe_client(server);
+  int answered = 0;
+  double worst_ms = 0;
+  const auto until = Clock::now() + 3s;
+  while (Clock::now() < until) {
+    const auto start = Clock::now();
+    auto r = c.Get("/livez");
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    ASSERT_TRUE(r) << "probe " << answered << " got no answer";
+    EXPECT_EQ(r->status, 200);
+    EXPECT_LT(ms, 100.0) << "probe " << answered;
+    worst_ms = std::max(worst_ms, ms);
+    ++answered;
+    std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_GE(answered, 20);
+  std::cout << "probe /livez under 200 slow clients: " << answered << " answers, worst "
+            << worst_ms << " ms\n";
+  stop = true;
+  trickle.join();
+  for (int fd : trickling) ::close(fd);
+  for (int fd : silent) ::close(fd);
+}
+
+}  // namespace
+}  // namespace sketchlift::server::testing
