@@ -3,9 +3,12 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -42,7 +45,42 @@ bool any_directory(const BatchJob& job) {
                      [](const std::string& in) { return fs::is_directory(in); });
 }
 
+/// A whole decimal number, or nullopt.
+std::optional<std::size_t> parse_count(std::string_view text) {
+  std::size_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || text.empty()) return std::nullopt;
+  return value;
+}
+
 }  // namespace
+
+Shard parse_shard(std::string_view text) {
+  const auto slash = text.find('/');
+  const auto index = parse_count(text.substr(0, slash));
+  const auto count = slash == std::string_view::npos ? std::nullopt
+                                                     : parse_count(text.substr(slash + 1));
+  if (!index || !count) {
+    throw std::runtime_error("shard \"" + std::string(text) +
+                             "\" is not i/n (two whole numbers, e.g. 0/4)");
+  }
+  if (*count == 0 || *index >= *count) {
+    throw std::runtime_error("shard \"" + std::string(text) + "\" needs 0 <= i < n");
+  }
+  return {*index, *count};
+}
+
+Shard resolve_shard(const std::string& flag) {
+  if (!flag.empty()) return parse_shard(flag);
+  const char* index = std::getenv("JOB_COMPLETION_INDEX");
+  const char* count = std::getenv("JOB_COMPLETIONS");
+  if (!index || !count) return {};
+  try {
+    return parse_shard(std::string(index) + "/" + count);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("JOB_COMPLETION_INDEX/JOB_COMPLETIONS: ") + e.what());
+  }
+}
 
 void add_batch_options(CLI::App& command, BatchJob& job) {
   command.add_option("inputs", job.inputs, "input files or directories")->required();
@@ -56,6 +94,9 @@ void add_batch_options(CLI::App& command, BatchJob& job) {
                      "compute deadline per input in seconds (options.max_seconds may lower it)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  command.add_option("--shard", job.shard,
+                     "run shard i/n only: the inputs at positions k with k % n == i "
+                     "(default: JOB_COMPLETION_INDEX/JOB_COMPLETIONS when set, else all)");
 }
 
 std::vector<BatchInput> collect_inputs(const BatchJob& job) {
@@ -111,8 +152,17 @@ int run_batch(const BatchJob& job, const Endpoint& endpoint, std::ostream& progr
   std::vector<fs::path> outputs;
   api::RequestContext context;
   try {
-    inputs = collect_inputs(job);
-    outputs = output_paths(inputs, job);
+    const Shard shard = resolve_shard(job.shard);
+    const std::vector<BatchInput> all = collect_inputs(job);
+    const std::vector<fs::path> all_outputs = output_paths(all, job);
+    for (std::size_t k = shard.index; k < all.size(); k += shard.count) {
+      inputs.push_back(all[k]);
+      outputs.push_back(all_outputs[k]);
+    }
+    if (shard.count > 1) {
+      progress << "shard " << shard.index << '/' << shard.count << ": " << inputs.size() << " of "
+               << all.size() << " inputs\n";
+    }
     context.format = api::negotiate_format(job.format, "");
   } catch (const std::exception& e) {
     progress << "error: " << e.what() << '\n';

@@ -5,6 +5,7 @@
 #include <map>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "api/request_context.h"
@@ -22,17 +23,35 @@ struct BatchInput {
   std::string content_type;
 };
 
+/// One shard of a batch: of the collected inputs (in collect_inputs order), those whose
+/// 0-based position k has k % count == index. Ours: round-robin rather than blocks, so
+/// that inputs sorted by name, which often cluster by size, spread evenly over the shards.
+struct Shard {
+  std::size_t index = 0;
+  std::size_t count = 1;
+};
+
+/// Parses "i/n" with 0 <= i < n. Throws std::runtime_error naming the problem.
+Shard parse_shard(std::string_view text);
+
+/// The shard to run: `flag` when given; else, as in a Kubernetes indexed Job, the
+/// JOB_COMPLETION_INDEX-th of JOB_COMPLETIONS when both are set; else all inputs (0/1).
+/// Throws std::runtime_error when the flag or the variables are malformed.
+Shard resolve_shard(const std::string& flag);
+
 /// What a file subcommand was asked to do.
 struct BatchJob {
   std::vector<std::string> inputs;   ///< files or directories
   std::string output;                ///< a file (one input) or a directory (several)
   std::string format = "json";       ///< json, obj, glb or gltf
   double deadline_seconds = 300;     ///< compute deadline per input
+  std::string shard;                 ///< --shard "i/n" (empty: resolve_shard's defaults)
   /// Accepted extensions (lowercase, with the dot) and their media types.
   std::map<std::string, std::string> input_types;
 };
 
-/// Adds the shared flags to `command`: positional IN..., -o/--output, --format, --deadline.
+/// Adds the shared flags to `command`: positional IN..., -o/--output, --format, --deadline,
+/// --shard.
 void add_batch_options(CLI::App& command, BatchJob& job);
 
 /// Expands job.inputs: files must have an accepted extension; a directory contributes its
@@ -46,11 +65,13 @@ std::vector<BatchInput> collect_inputs(const BatchJob& job);
 std::vector<std::filesystem::path> output_paths(const std::vector<BatchInput>& inputs,
                                                 const BatchJob& job);
 
-/// Runs `endpoint` on every input through the same api/ code as the server, writes
-/// each answer, and prints one progress line per input to `progress`
-/// ("[3/12] boat.obj ok 120 ms", or "... failed 422 invalid-input: <detail>").
-/// Returns the process exit code: 0 when all succeeded, 1 when any failed, 2 when the
-/// inputs or outputs could not be set up.
+/// Runs `endpoint` on every input of the job's shard through the same api/ code as the
+/// server, writes each answer, and prints one progress line per input to `progress`
+/// ("[3/12] boat.obj ok 120 ms", or "... failed 422 invalid-input: <detail>"; numbered
+/// within the shard, after a "shard i/n: m of N inputs" line when there are several shards).
+/// Output paths are those of the whole batch, so every shard names its files alike.
+/// Returns the process exit code: 0 when all succeeded (also for an empty shard), 1 when
+/// any failed, 2 when the inputs, outputs or shard could not be set up.
 int run_batch(const BatchJob& job, const Endpoint& endpoint, std::ostream& progress);
 
 }  // namespace sketchlift::server

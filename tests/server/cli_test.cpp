@@ -49,9 +49,10 @@ class CliTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  CliRun run(const std::string& args) {
+  /// Runs `sketchlift args`, or the shell command `args` itself when with_binary is false.
+  CliRun run(const std::string& args, bool with_binary = true) {
     const fs::path err = dir_ / "stderr.txt";
-    const std::string cmd = binary_.string() + " " + args + " 2> " + err.string();
+    const std::string cmd = (with_binary ? binary_.string() + " " : "") + args + " 2> " + err.string();
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
   }
@@ -98,6 +99,63 @@ TEST_F(CliTest, MissingInputAndBadFormatAreUsageErrors) {
                          (dir_ / "x.stl").string() + " --format stl");
   EXPECT_NE(format.exit_code, 0);
   EXPECT_FALSE(fs::exists(dir_ / "x.stl"));
+}
+
+// --shard i/n takes the inputs at positions k % n == i; the shards together run each input
+// exactly once, and outputs keep the names of the whole batch.
+TEST_F(CliTest, ShardsSplitTheBatchRoundRobinAndCoverItOnce) {
+  for (const char* name : {"a", "b", "c", "d", "e"}) write(dir_ / "in" / (std::string(name) + ".json"), kSquare);
+  const auto out = dir_ / "out";
+  const CliRun one = run("quadrangulate " + (dir_ / "in").string() + " -o " + out.string() +
+                         " --shard 1/2");
+  EXPECT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_NE(one.err.find("shard 1/2: 2 of 5 inputs"), std::string::npos) << one.err;
+  EXPECT_NE(one.err.find("[1/2] b.json ok"), std::string::npos) << one.err;
+  EXPECT_NE(one.err.find("[2/2] d.json ok"), std::string::npos) << one.err;
+  EXPECT_TRUE(fs::exists(out / "b.json") && fs::exists(out / "d.json"));
+  EXPECT_FALSE(fs::exists(out / "a.json") || fs::exists(out / "c.json") || fs::exists(out / "e.json"));
+  const CliRun zero = run("quadrangulate " + (dir_ / "in").string() + " -o " + out.string() +
+                          " --shard 0/2");
+  EXPECT_EQ(zero.exit_code, 0) << zero.err;
+  EXPECT_NE(zero.err.find("shard 0/2: 3 of 5 inputs"), std::string::npos) << zero.err;
+  for (const char* name : {"a", "b", "c", "d", "e"})
+    EXPECT_TRUE(fs::exists(out / (std::string(name) + ".json"))) << name;
+}
+
+// In a Kubernetes indexed Job, JOB_COMPLETION_INDEX of JOB_COMPLETIONS picks the shard; a
+// failure in it still gives exit code 1 and names the input; an empty shard succeeds.
+TEST_F(CliTest, ShardDefaultsFromTheIndexedJobEnvironment) {
+  write(dir_ / "in" / "a.json", kSquare);
+  write(dir_ / "in" / "b.json", kSquare);
+  write(dir_ / "in" / "c_broken.json", "{\"curves\": [");
+  const auto out = dir_ / "out";
+  const std::string args = "quadrangulate " + (dir_ / "in").string() + " -o " + out.string();
+  const CliRun third = run("JOB_COMPLETION_INDEX=2 JOB_COMPLETIONS=3 " + binary_.string() + " " + args, false);
+  EXPECT_EQ(third.exit_code, 1) << third.err;
+  EXPECT_NE(third.err.find("shard 2/3: 1 of 3 inputs"), std::string::npos) << third.err;
+  EXPECT_NE(third.err.find("[1/1] c_broken.json failed 400 parse-error"), std::string::npos) << third.err;
+  EXPECT_FALSE(fs::exists(out / "a.json"));
+  const CliRun flag_wins = run("JOB_COMPLETION_INDEX=2 JOB_COMPLETIONS=3 " + binary_.string() + " " +
+                               args + " --shard 0/3", false);
+  EXPECT_EQ(flag_wins.exit_code, 0) << flag_wins.err;
+  EXPECT_TRUE(fs::exists(out / "a.json"));
+  const CliRun empty = run("JOB_COMPLETION_INDEX=4 JOB_COMPLETIONS=5 " + binary_.string() + " " + args, false);
+  EXPECT_EQ(empty.exit_code, 0) << empty.err;
+  EXPECT_NE(empty.err.find("shard 4/5: 0 of 3 inputs"), std::string::npos) << empty.err;
+}
+
+TEST_F(CliTest, MalformedShardIsAUsageError) {
+  write(dir_ / "in" / "a.json", kSquare);
+  const std::string args = "quadrangulate " + (dir_ / "in").string() + " -o " + (dir_ / "out").string();
+  for (const char* shard : {"3/3", "1/0", "x/2", "1", "1/2/3", "1/x"}) {
+    const CliRun r = run(args + " --shard " + shard);
+    EXPECT_EQ(r.exit_code, 2) << shard << ": " << r.err;
+    EXPECT_NE(r.err.find("error: shard"), std::string::npos) << shard << ": " << r.err;
+  }
+  const CliRun env = run("JOB_COMPLETION_INDEX=1 JOB_COMPLETIONS=many " + binary_.string() + " " + args, false);
+  EXPECT_EQ(env.exit_code, 2) << env.err;
+  EXPECT_NE(env.err.find("JOB_COMPLETION_INDEX/JOB_COMPLETIONS"), std::string::npos) << env.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
 }  // namespace
