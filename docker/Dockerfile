@@ -21,8 +21,9 @@ RUN apt-get update -q \
 COPY --from=build /build/server/sketchlift /usr/local/bin/sketchlift
 COPY openapi.yaml /usr/share/sketchlift/openapi.yaml
 USER 10001
-EXPOSE 8080
-ENV SKETCHLIFT_HOST=0.0.0.0 SKETCHLIFT_PORT=8080
+# 8080 solves; 8081 the probe listener (/livez /readyz /metrics on their own threads).
+EXPOSE 8080 8081
+ENV SKETCHLIFT_HOST=0.0.0.0 SKETCHLIFT_PORT=8080 SKETCHLIFT_PROBE_PORT=8081
 STOPSIGNAL SIGTERM
 ENTRYPOINT ["/usr/local/bin/sketchlift"]
 CMD ["serve", "--openapi", "/usr/share/sketchlift/openapi.yaml"]

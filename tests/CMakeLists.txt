@@ -20,3 +20,16 @@ if(NODE_PROGRAM AND EXISTS ${REDOCLY})
 else()
   message(WARNING "node or tools/node_modules missing: OpenAPI lint and contract tests skipped")
 endif()
+
+# docker/nginx.conf in front of two real replicas: pipelining, slow clients, rolling restart,
+# throughput 1 vs 2 replicas. Serial, so that the throughput it prints means something.
+find_program(NGINX_PROGRAM nginx PATHS /usr/sbin /sbin)
+find_package(Python3 COMPONENTS Interpreter)
+if(NGINX_PROGRAM AND Python3_Interpreter_FOUND AND TARGET sketchlift)
+  add_test(NAME nginx_front
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/nginx/nginx_front_test.py
+            $<TARGET_FILE:sketchlift> ${PROJECT_SOURCE_DIR} ${NGINX_PROGRAM})
+  set_tests_properties(nginx_front PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+else()
+  message(WARNING "nginx or python3 missing: the nginx front test is skipped")
+endif()
