@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages in scripts/debian-packages.txt that are missing, and the
-# npm tools the tests use (gltf-validator, @redocly/cli) into tools/node_modules.
+# npm tools the tests use (gltf-validator, @redocly/cli, kubernetes-models) into tools/node_modules.
 # Idempotent: a machine that has everything does nothing and touches no network.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -24,7 +24,8 @@ if ((${#missing[@]})); then
 fi
 
 if [[ "${SKETCHLIFT_SKIP_NPM:-0}" != 1 ]] && command -v npm >/dev/null; then
-  if [[ ! -d "$root/tools/node_modules/gltf-validator" || ! -x "$root/tools/node_modules/.bin/redocly" ]]; then
+  if [[ ! -d "$root/tools/node_modules/gltf-validator" || ! -x "$root/tools/node_modules/.bin/redocly" ||
+        ! -d "$root/tools/node_modules/kubernetes-models" ]]; then
     echo "install-deps: installing npm test tools into tools/" >&2
     (cd "$root/tools" && npm ci --no-audit --no-fund --loglevel=error)
   fi

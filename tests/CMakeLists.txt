@@ -21,6 +21,14 @@ else()
   message(WARNING "node or tools/node_modules missing: OpenAPI lint and contract tests skipped")
 endif()
 
+# Every manifest in docker/k8s/ is valid against the Kubernetes schemas.
+if(NODE_PROGRAM AND EXISTS ${PROJECT_SOURCE_DIR}/tools/node_modules/kubernetes-models)
+  add_test(NAME k8s_manifests
+    COMMAND ${NODE_PROGRAM} ${PROJECT_SOURCE_DIR}/tools/validate-k8s.mjs ${PROJECT_SOURCE_DIR}/docker/k8s)
+else()
+  message(WARNING "node or tools/node_modules/kubernetes-models missing: manifest validation skipped")
+endif()
+
 # docker/nginx.conf in front of two real replicas: pipelining, slow clients, rolling restart,
 # throughput 1 vs 2 replicas. Serial, so that the throughput it prints means something.
 find_program(NGINX_PROGRAM nginx PATHS /usr/sbin /sbin)
