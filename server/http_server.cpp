@@ -24,8 +24,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// Past this many bytes without a blank line the request goes to httplib, which refuses it
-/// (its header lines are limited to 8 KiB).
+/// A request line and headers longer than this close the connection unanswered (httplib
+/// itself refuses header lines over 8 KiB, but would read an endless one on a worker).
 constexpr std::size_t kMaxHeaderBlock = 64 * 1024;
 constexpr std::size_t kReadChunk = 64 * 1024;
 
@@ -77,9 +77,9 @@ struct Connection {
   }
   bool has_header_block() const {
     const std::string_view rest(in.data() + used, in.size() - used);
-    return rest.find("\n\r\n") != std::string_view::npos ||
-           rest.find("\n\n") != std::string_view::npos || rest.size() > kMaxHeaderBlock;
+    return rest.find("\n\r\n") != std::string_view::npos || rest.find("\n\n") != std::string_view::npos;
   }
+  bool header_too_large() const { return in.size() - used > kMaxHeaderBlock && !has_header_block(); }
 };
 using ConnectionPtr = std::shared_ptr<Connection>;
 
@@ -260,7 +260,7 @@ void HttpServer::Impl::admit(const ConnectionPtr& c) {
 
 /// Idle or half-received: back on the epoll set, with its deadline.
 void HttpServer::Impl::wait_for_request(ConnectionPtr c) {
-  if (stopping) {
+  if (stopping || c->header_too_large()) {
     close_socket(c->fd);
     --open;
     return;
@@ -288,6 +288,10 @@ void HttpServer::Impl::receive(ConnectionPtr c) {
       }
       c->in.append(buf, static_cast<std::size_t>(n));
       if (c->has_header_block()) break;
+      if (c->header_too_large()) {
+        drop(c);
+        return;
+      }
       continue;
     }
     if (n < 0 && errno == EINTR) continue;

@@ -163,6 +163,20 @@ TEST(HttpServerTest, HeaderDeadlineClosesTricklingAndSilentClients) {
   expect_alive(server);
 }
 
+// A header block past 64 KiB without its blank line closes the connection; no worker waits
+// for the rest of an endless line.
+TEST(HttpServerTest, EndlessHeaderLineClosesTheConnection) {
+  TestServer server(test_settings(), echo_endpoints());
+  const int fd = open_sent(server.port(), "GET /livez HTTP/1.1\r\nX-Long: " + std::string(70 * 1024, 'a'));
+  ASSERT_GE(fd, 0);
+  bool closed = false;
+  const std::string reply = read_some(fd, 3s, closed);
+  EXPECT_TRUE(closed);
+  EXPECT_TRUE(reply.empty()) << reply.substr(0, 200);
+  ::close(fd);
+  expect_alive(server);
+}
+
 // Past --max-connections the longest-idle connection is closed first, before one that is
 // sending a request.
 TEST(HttpServerTest, ConnectionCapShedsTheIdleConnectionFirst) {
