@@ -252,7 +252,7 @@ void App::Impl::add_probe_routes(httplib::Server& server) {
     res.set_content("{\"status\":\"ready\"}", "application/json");
   });
   server.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
-    res.set_content(metrics.render(admission.running(), admission.waiting()),
+    res.set_content(metrics.render(admission.running(), admission.waiting(), http.open_connections()),
                     "text/plain; version=0.0.4; charset=utf-8");
   });
 }

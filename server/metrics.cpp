@@ -52,7 +52,8 @@ void Metrics::add_stage_seconds(std::string_view stage, double seconds) {
   stage_seconds_[std::string(stage)] += seconds;
 }
 
-std::string Metrics::render(std::size_t in_flight_solves, std::size_t queue_depth) const {
+std::string Metrics::render(std::size_t in_flight_solves, std::size_t queue_depth,
+                            std::size_t open_connections) const {
   std::lock_guard lock(mutex_);
   std::ostringstream out;
   out << "# HELP sketchlift_requests_total HTTP requests by route and status.\n"
@@ -86,6 +87,9 @@ std::string Metrics::render(std::size_t in_flight_solves, std::size_t queue_dept
   out << "# HELP sketchlift_queue_depth Solves waiting for a slot.\n"
          "# TYPE sketchlift_queue_depth gauge\n"
       << "sketchlift_queue_depth " << queue_depth << '\n';
+  out << "# HELP sketchlift_open_connections Client connections open on the main port.\n"
+         "# TYPE sketchlift_open_connections gauge\n"
+      << "sketchlift_open_connections " << open_connections << '\n';
 
   out << "# HELP sketchlift_solver_seconds_total Solver wall time by stage.\n"
          "# TYPE sketchlift_solver_seconds_total counter\n";

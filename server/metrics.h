@@ -22,8 +22,10 @@ class Metrics {
   /// Wall time of one solver stage (RequestContext::on_stage).
   void add_stage_seconds(std::string_view stage, double seconds);
 
-  /// The exposition text; the gauges are read by the caller from admission control.
-  std::string render(std::size_t in_flight_solves, std::size_t queue_depth) const;
+  /// The exposition text; the gauges are read by the caller from admission control and
+  /// the main port's connection loop.
+  std::string render(std::size_t in_flight_solves, std::size_t queue_depth,
+                     std::size_t open_connections) const;
 
  private:
   struct Histogram {

@@ -177,6 +177,29 @@ TEST(HttpServerTest, EndlessHeaderLineClosesTheConnection) {
   expect_alive(server);
 }
 
+/// The value of `name` in a /metrics text, or -1.
+double gauge(const std::string& text, const std::string& name) {
+  const auto at = text.find("\n" + name + " ");
+  return at == std::string::npos ? -1 : std::stod(text.substr(at + name.size() + 2));
+}
+
+TEST(HttpServerTest, MetricsCountOpenConnections) {
+  Settings s = test_settings();
+  s.probe_port = 0;
+  TestServer server(s, echo_endpoints());
+  httplib::Client probes("127.0.0.1", server.app().probe_port());
+  std::vector<int> fds;
+  for (int i = 0; i < 5; ++i) fds.push_back(open_sent(server.port(), "GET /livez HTTP/1.1\r\n"));
+  double open = -1;
+  for (int i = 0; i < 100 && open != 5; ++i, std::this_thread::sleep_for(20ms))
+    open = gauge(probes.Get("/metrics")->body, "sketchlift_open_connections");
+  EXPECT_EQ(open, 5);
+  for (int fd : fds) ::close(fd);
+  for (int i = 0; i < 100 && open != 0; ++i, std::this_thread::sleep_for(20ms))
+    open = gauge(probes.Get("/metrics")->body, "sketchlift_open_connections");
+  EXPECT_EQ(open, 0);
+}
+
 // Past --max-connections the longest-idle connection is closed first, before one that is
 // sending a request.
 TEST(HttpServerTest, ConnectionCapShedsTheIdleConnectionFirst) {
