@@ -30,3 +30,24 @@ if(GIT_PROGRAM AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
             ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
   set_tests_properties(standalone_clone PROPERTIES RUN_SERIAL TRUE TIMEOUT 1800)
 endif()
+
+# Every manifest in docker/k8s/ is valid against the Kubernetes schemas.
+if(NODE_PROGRAM AND EXISTS ${PROJECT_SOURCE_DIR}/tools/node_modules/kubernetes-models)
+  add_test(NAME k8s_manifests
+    COMMAND ${NODE_PROGRAM} ${PROJECT_SOURCE_DIR}/tools/validate-k8s.mjs ${PROJECT_SOURCE_DIR}/docker/k8s)
+else()
+  message(WARNING "node or tools/node_modules/kubernetes-models missing: manifest validation skipped")
+endif()
+
+# docker/nginx.conf in front of two real replicas: pipelining, slow clients, rolling restart,
+# throughput 1 vs 2 replicas. Serial, so that the throughput it prints means something.
+find_program(NGINX_PROGRAM nginx PATHS /usr/sbin /sbin)
+find_package(Python3 COMPONENTS Interpreter)
+if(NGINX_PROGRAM AND Python3_Interpreter_FOUND AND TARGET sketchlift)
+  add_test(NAME nginx_front
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/nginx/nginx_front_test.py
+            $<TARGET_FILE:sketchlift> ${PROJECT_SOURCE_DIR} ${NGINX_PROGRAM})
+  set_tests_properties(nginx_front PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+else()
+  message(WARNING "nginx or python3 missing: the nginx front test is skipped")
+endif()
