@@ -6,9 +6,10 @@ PORT ?= 8080
 BUILD_DIR ?= build
 BUILD_TYPE ?= RelWithDebInfo
 JOBS ?= $(shell nproc)
-# ccache hashes paths relative to the source root, so a second checkout below it (the
-# standalone-clone test) reuses the objects of this one.
+# ccache hashes paths relative to the source root, and not the working directory, so a
+# second checkout below it (the standalone-clone test) reuses the objects of this one.
 export CCACHE_BASEDIR ?= $(CURDIR)
+export CCACHE_NOHASHDIR ?= 1
 
 .PHONY: all deps configure build run test bench clean
 
