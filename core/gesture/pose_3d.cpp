@@ -1,0 +1,294 @@
+// core/gesture/pose_3d.cpp
+#include "core/gesture/pose_3d.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+
+#include "core/deadline.h"
+#include "core/errors.h"
+#include "core/rig/forward_kinematics.h"
+#include "core/solve/quadratic_program.h"
+
+namespace sketchlift::gesture {
+namespace {
+
+Eigen::Matrix3d rotation_of(const Eigen::Matrix4d& m) {
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(m.topLeftCorner<3, 3>(),
+                                        Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d r = svd.matrixU() * svd.matrixV().transpose();
+  if (r.determinant() < 0) {
+    Eigen::Matrix3d u = svd.matrixU();
+    u.col(2) *= -1.0;
+    r = u * svd.matrixV().transpose();
+  }
+  return r;
+}
+
+/// Rows of -[r]x (the derivative of omega x r with respect to omega).
+Eigen::Matrix3d minus_cross(const Vec3& r) {
+  Eigen::Matrix3d m;
+  m << 0, r.z(), -r.y(), -r.z(), 0, r.x(), r.y(), -r.x(), 0;
+  return m;
+}
+
+struct Bone {
+  int child = 0, parent = 0;
+  double length = 0.0;  ///< drawing units
+  Vec2 drawn = Vec2::Zero();
+  double w_v = 1.0;     ///< eq. 5.7
+};
+
+/// The problem's fixed data: bones, parallel pairs, variables.
+struct Setup {
+  std::vector<Bone> bones;
+  std::vector<std::pair<int, int>> parallel;  ///< indices into bones
+  std::vector<int> var;                       ///< node -> first variable, -1 when not rotated
+  std::vector<std::vector<int>> ancestors;    ///< node -> strict ancestors (all rotated)
+  int variables = 0;
+  double mean_length = 1.0;
+};
+
+Setup make_setup(const Pose3dInput& in, const Pose3dOptions& o) {
+  const GestureSkeleton& s = *in.skeleton;
+  Setup st;
+  st.var.assign(s.nodes(), -1);
+  for (int n = 0; n < s.nodes(); ++n)
+    if (!s.node_children[n].empty()) {
+      st.var[n] = st.variables;
+      st.variables += 3;
+    }
+  st.ancestors.resize(s.nodes());
+  for (int n = 1; n < s.nodes(); ++n) {
+    st.ancestors[n] = st.ancestors[s.node_parent[n]];
+    st.ancestors[n].push_back(s.node_parent[n]);
+  }
+  double f_sum = 0.0, l_sum = 0.0;
+  for (int n = 1; n < s.nodes(); ++n) {
+    Bone b;
+    b.child = n;
+    b.parent = s.node_parent[n];
+    b.length = std::max(s.node_length[n] * in.scale, 1e-9);
+    b.drawn = in.embedding[n] - in.embedding[b.parent];
+    f_sum += b.drawn.norm() / b.length;
+    l_sum += b.length;
+    st.bones.push_back(b);
+  }
+  st.mean_length = l_sum / std::max<size_t>(1, st.bones.size());
+  const double f_avg = f_sum / std::max<size_t>(1, st.bones.size());
+  for (Bone& b : st.bones) {
+    const double f = b.drawn.norm() / b.length;
+    b.w_v = f < f_avg ? std::exp(-(f - f_avg) * (f - f_avg) / (2 * o.sigma_f * o.sigma_f)) : 1.0;
+  }
+  const double cos_par = std::cos(o.parallel_degrees * M_PI / 180.0);
+  for (size_t a = 0; a < st.bones.size(); ++a)
+    for (size_t c = a + 1; c < st.bones.size(); ++c) {
+      const Bone &p = st.bones[a], &q = st.bones[c];
+      if (p.parent == q.parent || p.parent == q.child || q.parent == p.child) continue;
+      if (p.drawn.norm() < 0.3 * p.length || q.drawn.norm() < 0.3 * q.length) continue;
+      if (p.drawn.normalized().dot(q.drawn.normalized()) > cos_par) st.parallel.emplace_back(a, c);
+    }
+  return st;
+}
+
+/// Drawing-frame positions (no offset) of every joint for `local`.
+std::vector<Vec3> drawing_positions(const Pose3dInput& in, const std::vector<Eigen::Matrix4d>& world) {
+  std::vector<Vec3> x;
+  x.reserve(world.size());
+  for (const auto& m : world) x.push_back(in.scale * (in.view * m.topRightCorner<3, 1>()));
+  return x;
+}
+
+double order_value(const DepthOrder& o, const GestureSkeleton& s, const std::vector<Vec3>& x) {
+  double v = 0.0;
+  for (auto [n, c] : o.terms) v += c * x[s.node_joint[n]].z();
+  return v;
+}
+
+double merit(const Pose3dInput& in, const Setup& st, const Pose3dOptions& o,
+             const std::vector<Vec3>& x, const std::vector<DepthOrder>& orders) {
+  const GestureSkeleton& s = *in.skeleton;
+  double e = 0.0;
+  std::vector<Vec3> u(st.bones.size());
+  for (size_t k = 0; k < st.bones.size(); ++k) {
+    const Bone& b = st.bones[k];
+    const Vec3 v = x[s.node_joint[b.child]] - x[s.node_joint[b.parent]];
+    const double w = 1.0 / (b.length * b.length);
+    e += w * ((v.head<2>() - b.drawn).squaredNorm() + b.w_v * v.z() * v.z());
+    u[k] = v / b.length;
+  }
+  for (auto [a, c] : st.parallel) e += o.parallel_weight * (u[a] - u[c]).squaredNorm();
+  for (const DepthOrder& d : orders) {
+    const double gap = std::max(0.0, d.margin - order_value(d, s, x)) / st.mean_length;
+    e += o.order_penalty * gap * gap;
+  }
+  return e;
+}
+
+/// The linearised program of one iteration (variables: rotation increments per node).
+solve::QuadraticProgram step_program(const Pose3dInput& in, const Setup& st, const Pose3dOptions& o,
+                                     const std::vector<Vec3>& x,
+                                     const std::vector<DepthOrder>& orders, double alpha) {
+  const GestureSkeleton& s = *in.skeleton;
+  solve::QpBuilder qp(st.variables);
+  auto row_terms = [&](const std::vector<int>& anc, const Eigen::Matrix3d& d, int row,
+                       double scale, solve::LinearTerms& terms) {
+    for (int a : anc)
+      for (int c = 0; c < 3; ++c)
+        if (d(row, c) != 0.0) terms.emplace_back(st.var[a] + c, scale * d(row, c));
+  };
+  std::vector<Vec3> bone_vec(st.bones.size());
+  for (size_t k = 0; k < st.bones.size(); ++k) {
+    const Bone& b = st.bones[k];
+    const Vec3 v = x[s.node_joint[b.child]] - x[s.node_joint[b.parent]];
+    bone_vec[k] = v;
+    const Eigen::Matrix3d d = minus_cross(v);
+    const double w = 1.0 / (b.length * b.length);
+    for (int r = 0; r < 3; ++r) {
+      solve::LinearTerms terms;
+      row_terms(st.ancestors[b.child], d, r, 1.0, terms);
+      if (r < 2) qp.add_squared(terms, b.drawn(r) - v(r), w);
+      else qp.add_squared(terms, -v.z(), w * b.w_v);
+    }
+  }
+  for (auto [a, c] : st.parallel) {
+    const Bone &p = st.bones[a], &q = st.bones[c];
+    const Eigen::Matrix3d dp = minus_cross(bone_vec[a]), dq = minus_cross(bone_vec[c]);
+    const Vec3 diff = bone_vec[a] / p.length - bone_vec[c] / q.length;
+    for (int r = 0; r < 3; ++r) {
+      solve::LinearTerms terms;
+      row_terms(st.ancestors[p.child], dp, r, 1.0 / p.length, terms);
+      row_terms(st.ancestors[q.child], dq, r, -1.0 / q.length, terms);
+      qp.add_squared(terms, -diff(r), o.parallel_weight);
+    }
+  }
+  for (int v = 0; v < st.variables; ++v) qp.add_squared({{v, 1.0}}, 0.0, alpha);
+  for (const DepthOrder& d : orders) {
+    solve::LinearTerms terms;
+    double value = 0.0;
+    for (auto [n, coeff] : d.terms) {
+      const Vec3& xn = x[s.node_joint[n]];
+      value += coeff * xn.z();
+      for (int a : st.ancestors[n]) {
+        const Eigen::Matrix3d dz = minus_cross(xn - x[s.node_joint[a]]);
+        for (int c = 0; c < 3; ++c)
+          if (dz(2, c) != 0.0) terms.emplace_back(st.var[a] + c, coeff * dz(2, c));
+      }
+    }
+    qp.add_inequality(terms, d.margin - value);
+  }
+  return qp.build();
+}
+
+/// local with every rotated node turned by its increment (drawing-frame axis-angle).
+std::vector<rig::Transform> apply_step(const Pose3dInput& in, const Setup& st,
+                                       const std::vector<rig::Transform>& local,
+                                       const std::vector<Eigen::Matrix4d>& world,
+                                       const Eigen::VectorXd& step) {
+  const GestureSkeleton& s = *in.skeleton;
+  std::vector<rig::Transform> out = local;
+  for (int n = 0; n < s.nodes(); ++n) {
+    if (st.var[n] < 0) continue;
+    const Vec3 w = step.segment<3>(st.var[n]);
+    const double angle = w.norm();
+    if (angle < 1e-15) continue;
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
+    const Eigen::Matrix3d model_turn = in.view.transpose() * turn * in.view;
+    const int j = s.node_joint[n];
+    const int pj = in.rig->joints[j].parent;
+    const Eigen::Matrix3d wp = rotation_of(pj < 0 ? in.rig->joints[j].parent_world : world[pj]);
+    const Eigen::Quaterniond delta(Eigen::Matrix3d(wp.transpose() * model_turn * wp));
+    out[j].rotation = (delta * out[j].rotation).normalized();
+  }
+  return out;
+}
+
+/// The kick of Pose3dOptions::kick_degrees, as one step (drawing-frame rotation vectors).
+Eigen::VectorXd kick_step(const Pose3dInput& in, const Setup& st, const Pose3dOptions& o,
+                          const std::vector<Vec3>& x) {
+  const GestureSkeleton& s = *in.skeleton;
+  Eigen::VectorXd step = Eigen::VectorXd::Zero(st.variables);
+  const Vec3 front = in.view * in.forward;
+  for (const Bone& b : st.bones) {
+    if (s.node_children[b.parent].size() != 1 || b.drawn.norm() >= o.kick_below * b.length) continue;
+    const Vec3 v = x[s.node_joint[b.child]] - x[s.node_joint[b.parent]];
+    Vec3 axis = v.cross(front);
+    if (axis.norm() < 1e-9 * v.norm() * std::max(front.norm(), 1e-12)) continue;
+    step.segment<3>(st.var[b.parent]) = axis.normalized() * (o.kick_degrees * M_PI / 180.0);
+  }
+  return step;
+}
+
+}  // namespace
+
+Pose3d solve_pose_3d(const Pose3dInput& in, const Pose3dOptions& o, const Deadline* deadline) {
+  const GestureSkeleton& s = *in.skeleton;
+  const rig::Rig& rig = *in.rig;
+  if (static_cast<int>(in.embedding.size()) != s.nodes())
+    throw InvalidInput("/embedding", "one 2D location per embedded joint is required");
+  const Setup st = make_setup(in, o);
+  std::vector<DepthOrder> orders = in.orders;
+  Pose3d out;
+  out.orders = static_cast<int>(orders.size());
+  std::vector<rig::Transform> local = in.start;
+  if (local.empty())
+    for (const rig::Joint& j : rig.joints) local.push_back(j.rest);
+  auto world = rig::joint_world_transforms(rig, local);
+  auto x = drawing_positions(in, world);
+  if (o.kick_degrees > 0 && st.variables > 0) {
+    local = apply_step(in, st, local, world, kick_step(in, st, o, x));
+    world = rig::joint_world_transforms(rig, local);
+    x = drawing_positions(in, world);
+  }
+  double energy = merit(in, st, o, x, orders);
+  double alpha = o.stabilizer;
+  for (int it = 0; it < o.max_iterations && st.variables > 0; ++it) {
+    if (deadline) deadline->check("pose-from-gesture: 3D pose");
+    out.iterations = it + 1;
+    const solve::QuadraticProgram qp = step_program(in, st, o, x, orders, alpha);
+    solve::QpSolution sol;
+    try {
+      sol = solve::solve_qp(qp, {}, deadline);
+    } catch (const Unsolvable&) {
+      if (orders.empty()) throw;
+      orders.clear();  // contradicting orders: solve by the other cues alone
+      out.orders_dropped = true;
+      energy = merit(in, st, o, x, orders);
+      continue;
+    }
+    const auto next_local = apply_step(in, st, local, world, sol.x);
+    const auto next_world = rig::joint_world_transforms(rig, next_local);
+    const auto next_x = drawing_positions(in, next_world);
+    const double next_energy = merit(in, st, o, next_x, orders);
+    if (next_energy <= energy) {
+      local = next_local;
+      world = next_world;
+      x = next_x;
+      energy = next_energy;
+      alpha = std::max(alpha * o.stabilizer_decay, o.min_stabilizer);
+      if (sol.x.cwiseAbs().maxCoeff() < o.step_tolerance) break;
+    } else {
+      alpha *= 4.0;
+      if (alpha > 1e9) break;
+    }
+  }
+  // Placement: embedded joints centred on the embedding, the nearest joint at depth 0.
+  Vec2 shift = Vec2::Zero();
+  for (int n = 0; n < s.nodes(); ++n) shift += in.embedding[n] - x[s.node_joint[n]].head<2>();
+  shift /= static_cast<double>(s.nodes());
+  double z_min = std::numeric_limits<double>::infinity();
+  for (const Vec3& p : x) z_min = std::min(z_min, p.z());
+  out.view.rotation = in.view;
+  out.view.scale = in.scale;
+  out.view.offset = Vec3(shift.x(), shift.y(), -z_min);
+  out.local = std::move(local);
+  out.positions.reserve(x.size());
+  for (const Vec3& p : x) out.positions.push_back(p + out.view.offset);
+  out.energy = merit(in, st, o, x, {});
+  for (const DepthOrder& d : orders)
+    if (order_value(d, s, x) < d.margin - 0.01 * st.mean_length) ++out.orders_violated;
+  return out;
+}
+
+}  // namespace sketchlift::gesture

@@ -1,0 +1,77 @@
+// core/gesture/pose_3d.h — the full 3D pose from a 2D embedding (thesis 5.7): joint
+// rotations (twist variables) found from the bind pose by a sequence of linearised
+// quadratic programs with conformity, foreshortening and parallelism terms, depth-order
+// inequality constraints and the stabilizer alpha = 200.
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/contour/view.h"
+#include "core/gesture/depth_order.h"
+#include "core/gesture/gesture_skeleton.h"
+#include "core/rig/rig.h"
+
+namespace sketchlift {
+class Deadline;
+}
+
+namespace sketchlift::gesture {
+
+struct Pose3dOptions {
+  /// alpha of eq. 5.9 at the first iteration (thesis 5.7: 200). Ours: the stabilizer is
+  /// relaxed by `stabilizer_decay` after every accepted step and raised 4x after a rejected
+  /// one (Levenberg-Marquardt), so the pose leaves the bind pose gradually but converges in
+  /// tens of iterations.
+  double stabilizer = 200.0;
+  double stabilizer_decay = 0.5;
+  double min_stabilizer = 1e-4;
+  int max_iterations = 60;
+  double step_tolerance = 1e-6;     ///< stop when the largest rotation step is below (radians)
+  double sigma_f = 0.2;             ///< sigma_f, eq. 5.7
+  double parallel_degrees = 10.0;   ///< 5.7 parallelism: bones whose 2D directions agree within
+  /// Weight of the parallelism term (thesis: enforced strictly; Ours: a strong soft term so
+  /// that contradicting pairs cannot make the program infeasible).
+  double parallel_weight = 1.0;
+  /// Weight of the depth-order penalty in the step acceptance test (the QP enforces the
+  /// linearised constraints exactly). Ours.
+  double order_penalty = 100.0;
+  /// A bone lying in the image plane while its drawing is foreshortened sits on a saddle of
+  /// the energy (the first-order change of its projected length is zero), so the bone is
+  /// first tilted by this angle toward the character's front, the natural side for limbs to
+  /// bend to; the iterations and the depth orders then decide. Ours.
+  double kick_degrees = 5.0;
+  /// Bones drawn shorter than this fraction of their length get the kick. Ours.
+  double kick_below = 0.95;
+};
+
+struct Pose3dInput {
+  const rig::Rig* rig = nullptr;
+  const GestureSkeleton* skeleton = nullptr;
+  std::vector<Vec2> embedding;       ///< per node, drawing frame
+  double scale = 1.0;                ///< drawing units per model unit
+  Eigen::Matrix3d view = Eigen::Matrix3d::Identity();  ///< model -> drawing directions
+  std::vector<DepthOrder> orders;
+  std::vector<rig::Transform> start; ///< initial local transforms; empty = bind pose
+  Vec3 forward = Vec3::UnitZ();      ///< the character's front in the rig's world frame
+};
+
+struct Pose3d {
+  std::vector<rig::Transform> local;  ///< per joint (Rig::joints order), joint-local TRS
+  std::vector<Vec3> positions;        ///< per joint, drawing frame
+  contour::OrthoView view;            ///< model (posed rig world) -> drawing frame
+  double energy = 0.0;                ///< E_c + E_v + parallelism at the end
+  int iterations = 0;
+  int orders = 0;                     ///< depth-order constraints used
+  int orders_violated = 0;            ///< of those, violated at the end (by > 1% of a bone)
+  bool orders_dropped = false;        ///< the constrained program was infeasible: solved without
+};
+
+/// Thesis 5.7. Rotations are applied about each embedded joint (its subtree turns rigidly);
+/// joints that ride along keep their bind local rotation. The offset of the view puts the
+/// centroid of the embedded joints on the embedding's centroid and the nearest joint at
+/// depth 0. Each program goes through solve::solve_qp (direct KKT solve without active
+/// orders, Ipopt with them). Checks `deadline` every iteration.
+Pose3d solve_pose_3d(const Pose3dInput& input, const Pose3dOptions& options = {},
+                     const Deadline* deadline = nullptr);
+
+}  // namespace sketchlift::gesture

@@ -1,0 +1,76 @@
+// core/gesture/tree_embedding.h — the discrete 2D skeleton embedding (thesis 5.5.4–5.5.5):
+// the matching energy E_match (eq. 5.4) minimised exactly over the skeleton tree for each
+// terminal assignment, assignments taken in increasing unary cost, accepted once the
+// embedding covers >= 85% of the contours without overlaps; plus its symmetric permutations.
+#pragma once
+#include <vector>
+
+#include "core/gesture/embedding_costs.h"
+#include "core/gesture/gesture_skeleton.h"
+#include "core/gesture/solution_space.h"
+#include "core/gesture/tree_mrf.h"
+
+namespace sketchlift {
+class Deadline;
+}
+
+namespace sketchlift::gesture {
+
+struct EmbeddingOptions {
+  /// Tangent locations considered per terminal in the assignment enumeration (besides
+  /// "occluded"). Ours: the thesis finds about a dozen below-maximum ones.
+  int terminal_choices = 4;
+  /// Terminal assignments tried before the best one found is taken. Ours (the bound).
+  int max_assignments = 10;
+  double overlap_penalty = 10.0;  ///< thesis 5.5.4
+  double min_coverage = 0.85;     ///< thesis 5.5.4
+  /// A contour sample is covered when it lies within this many joint radii (plus epsilon) of
+  /// an embedded bone or joint. Ours: the thesis' contour-segment association, as a distance.
+  double coverage_radii = 1.5;
+  int max_permutations = 16;      ///< symmetric permutations evaluated (5.5.5). Ours (the bound).
+};
+
+/// The problem: skeleton, candidates, costs, and the camera scale (drawing units per model unit).
+struct EmbeddingInput {
+  const GestureSkeleton* skeleton = nullptr;
+  const std::vector<NodeCandidates>* candidates = nullptr;
+  CostContext costs;
+  double scale = 1.0;
+};
+
+/// A complete embedding: one location per skeleton node.
+struct Embedding {
+  std::vector<Candidate> joints;   ///< per node
+  double energy = 0.0;             ///< E_match (eq. 5.4)
+  double coverage = 0.0;           ///< fraction of contour samples covered
+  int overlaps = 0;                ///< same-side contour overlaps of disjoint bones
+  int assignments_tried = 0;
+  double overlap_penalty = 10.0;   ///< set by evaluate_global from the options
+  double score() const { return energy + overlap_penalty * overlaps; }
+};
+
+/// The MRF of eq. 5.4 over the candidates: unary C, per-bone E(i, j), triplet C_n.
+TreeMrf matching_mrf(const EmbeddingInput& input, const Deadline* deadline = nullptr);
+
+/// E_match of an embedding given directly as locations (e.g. a permutation).
+double matching_energy(const EmbeddingInput& input, const std::vector<Candidate>& joints);
+
+/// Coverage and overlaps of `e` (fills those fields).
+void evaluate_global(const EmbeddingInput& input, const EmbeddingOptions& options, Embedding& e);
+
+/// The contour samples matched to the bone between locations a and b (5.5.3 "Bone
+/// Contours"): those between the two originating samples when both lie on one stroke on the
+/// same side, sorted by index; empty otherwise.
+std::vector<int> bone_segment(const ContourSamples& samples, const Candidate& a, const Candidate& b);
+
+/// Thesis 5.5.5. Throws Unsolvable when no assignment has a finite energy.
+Embedding embed_skeleton(const EmbeddingInput& input, const EmbeddingOptions& options = {},
+                         const Deadline* deadline = nullptr);
+
+/// The embedding with the locations of mirror-symmetric subtrees swapped, for every subset
+/// of the skeleton's symmetric groups (at most max_permutations, the identity first), each
+/// with its energy, coverage and overlaps; infinite-energy ones are left out.
+std::vector<Embedding> symmetric_permutations(const EmbeddingInput& input, const Embedding& e,
+                                              const EmbeddingOptions& options = {});
+
+}  // namespace sketchlift::gesture

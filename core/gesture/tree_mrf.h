@@ -1,0 +1,41 @@
+// core/gesture/tree_mrf.h — exact minimisation of a tree-structured high-order MRF by
+// dynamic programming (thesis 5.5.5: the matching energy over the skeleton tree, with unary,
+// per-bone and parent-joint-child triplet terms).
+#pragma once
+#include <Eigen/Core>
+#include <functional>
+#include <vector>
+
+namespace sketchlift {
+class Deadline;
+}
+
+namespace sketchlift::gesture {
+
+/// E(a) = sum_i unary[i][a_i] + sum_{i != root} pairwise[i](a_parent(i), a_i)
+///      + sum_{i with a grandparent} ternary(i, a_grandparent, a_parent, a_i).
+/// Nodes are numbered parents first (parent[i] < i); node 0 is the root.
+struct TreeMrf {
+  std::vector<int> parent;                       ///< -1 for node 0
+  std::vector<std::vector<double>> unary;        ///< [node][label]
+  std::vector<Eigen::MatrixXd> pairwise;         ///< [node](parent label, label); empty for the root
+  /// Triplet cost of node i's label with its parent's and grandparent's labels (may be empty).
+  std::function<double(int node, int grandparent_label, int parent_label, int label)> ternary;
+};
+
+struct MrfSolution {
+  std::vector<int> labels;  ///< per node
+  double energy = 0.0;      ///< +infinity when every labelling has an infinite term
+};
+
+/// The exact minimiser over the labels allowed per node (`allowed[i]`, indices into
+/// unary[i]; empty `allowed` = all labels). O(sum over nodes of K_grandparent K_parent K_node).
+/// Ties go to the lowest label. Checks `deadline` per node.
+/// \pre every ternary value is >= 0 (used to prune).
+MrfSolution solve_tree_mrf(const TreeMrf& mrf, const std::vector<std::vector<int>>& allowed = {},
+                           const Deadline* deadline = nullptr);
+
+/// E(labels) evaluated directly.
+double mrf_energy(const TreeMrf& mrf, const std::vector<int>& labels);
+
+}  // namespace sketchlift::gesture
