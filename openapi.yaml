@@ -192,11 +192,20 @@ paths:
       operationId: poseFromGesture
       summary: The 3D pose a gesture drawing conveys, for a rigged glTF character.
       description: |
-        Thesis chapter 5. `format=glb` returns the input rig with its joint nodes set to
-        the pose. Routed once its solver ships; until then the server answers 404
-        problem+json.
+        Thesis chapter 5. The skeleton is embedded in the drawing (circle-contour
+        alignment, bone-contour consistency, exact dynamic program over the skeleton tree),
+        refined, and lifted to 3D over joint rotations with depth orders from T-junctions.
+        `format=glb` (or `gltf`) returns the input rig with its joint nodes set to the pose;
+        `format=obj` is refused (422). Bad rigs (no skin, skin joints that are not one tree,
+        a file or URL reference) and drawings (no strokes, far off the rig's scale at the
+        given `camera.scale`) are 422 naming the field.
       parameters:
         - $ref: "#/components/parameters/format"
+        - name: diagnostics
+          in: query
+          required: false
+          description: "`svg` adds `diagnostics.svg` to the JSON response: the drawing with the embedded skeleton, the joint circles and the contour matched to each bone."
+          schema: { type: string, enum: [svg] }
         - $ref: "#/components/parameters/X-Request-Id"
       requestBody:
         required: true
@@ -207,8 +216,9 @@ paths:
             schema:
               type: object
               required: [rig, drawing]
+              additionalProperties: false
               properties:
-                rig: { type: string, format: binary, description: GLB bytes }
+                rig: { type: string, format: binary, description: "GLB bytes (or glTF JSON with data: URIs)" }
                 drawing: { type: string, description: SVG document }
       responses:
         "200":
@@ -595,21 +605,25 @@ components:
     PoseFromGestureRequest:
       type: object
       required: [rig, drawing]
+      additionalProperties: false
       properties:
         rig:
           description: A skinned glTF rig; never allowed to name a file or URL (422).
           oneOf:
             - type: object
               required: [glb_base64]
+              additionalProperties: false
               properties:
                 glb_base64: { type: string, contentEncoding: base64 }
             - type: object
               required: [gltf]
+              additionalProperties: false
               properties:
                 gltf: { type: object, description: "glTF 2.0 JSON with every buffer a data: URI" }
         drawing: { $ref: "#/components/schemas/Drawing" }
         camera:
           type: object
+          additionalProperties: false
           properties:
             scale:
               type: number
@@ -617,10 +631,11 @@ components:
               description: "drawing units per model unit; left out: estimated, and returned"
         options:
           type: object
+          additionalProperties: false
           properties:
-            candidates: { type: integer, minimum: 1, default: 1 }
+            candidates: { type: integer, minimum: 1, maximum: 10, default: 1 }
             max_seconds: { type: number, exclusiveMinimum: 0 }
-            seed: { type: integer }
+            seed: { type: integer, minimum: 0, maximum: 4294967295, default: 1 }
     PosedJoint:
       type: object
       required: [name, node, rotation, translation, position]
@@ -656,17 +671,39 @@ components:
           type: object
           required: [scale]
           properties:
-            scale: { type: number }
+            scale: { type: number, description: drawing units per model unit }
+            estimated: { type: boolean, description: true when camera.scale was left out }
         candidates:
           type: array
+          description: distinct readings (mirror, front/back), best first; the first is `joints`
+          minItems: 1
           items:
             type: object
             required: [joints, score]
             properties:
               joints: { type: array, items: { $ref: "#/components/schemas/PosedJoint" } }
-              score: { type: number }
+              score: { type: number, description: lower is better }
+              facing: { type: number, description: "cosine between the character's front and the direction to the viewer" }
         stats:
           type: object
+          required: [coverage, solve_ms]
           properties:
-            coverage: { type: number }
+            coverage: { type: number, description: fraction of contour samples explained by the embedding }
+            overlaps: { type: integer }
+            assignments_tried: { type: integer }
+            joints: { type: integer }
+            embedded_joints: { type: integer }
+            samples: { type: integer }
+            bridges: { type: integer }
+            t_junctions: { type: integer }
+            depth_orders: { type: integer }
+            depth_orders_violated: { type: integer }
             solve_ms: { type: number }
+            stages_ms:
+              type: object
+              additionalProperties: { type: number }
+        diagnostics:
+          type: object
+          description: present with `?diagnostics=svg`
+          properties:
+            svg: { type: string }

@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "api/errors.h"
+#include "api/multipart.h"
 #include "server/access_policy.h"
 #include "server/admission.h"
 #include "server/metrics.h"
@@ -204,7 +205,7 @@ void App::Impl::configure() {
       bool over = false;
       std::size_t dropped = 0;
       const std::size_t max_dropped = std::max<std::size_t>(settings.body_limit, 1u << 20);
-      read([&](const char* data, std::size_t length) {
+      auto append = [&](const char* data, std::size_t length) {
         if (!over && body.size() + length <= settings.body_limit) {
           body.append(data, length);
           return true;
@@ -212,7 +213,31 @@ void App::Impl::configure() {
         over = true;
         dropped += length;
         return dropped <= max_dropped;
-      });
+      };
+      if (req.is_multipart_form_data()) {
+        // httplib only hands multipart bodies over part by part: write them back in
+        // multipart framing so the endpoint sees the body as it was sent.
+        const std::string boundary = api::multipart_boundary(req.get_header_value("Content-Type"));
+        bool any = false;
+        read(
+            [&](const httplib::MultipartFormData& part) {
+              std::string head = std::string(any ? "\r\n" : "") + "--" + boundary +
+                                 "\r\nContent-Disposition: form-data; name=\"" + part.name + "\"";
+              if (!part.filename.empty()) head += "; filename=\"" + part.filename + "\"";
+              head += "\r\n";
+              if (!part.content_type.empty()) head += "Content-Type: " + part.content_type + "\r\n";
+              head += "\r\n";
+              any = true;
+              return append(head.data(), head.size());
+            },
+            append);
+        if (any) {
+          const std::string tail = "\r\n--" + boundary + "--\r\n";
+          append(tail.data(), tail.size());
+        }
+      } else {
+        read(append);
+      }
       t_state.bytes_in = body.size();
       if (over) {
         res.set_header("Connection", "close");

@@ -13,5 +13,7 @@ void add_serve_command(CLI::App& app);
 /// `sketchlift quadrangulate IN... -o OUT`: POST /v1/quadrangulate over files
 /// (server/quadrangulate_command.cpp).
 void add_quadrangulate_command(CLI::App& app);
+/// `sketchlift pose RIG DRAWING -o OUT`: POST /v1/pose-from-gesture over files (server/pose_command.cpp).
+void add_pose_command(CLI::App& app);
 
 }  // namespace sketchlift::server

@@ -48,9 +48,15 @@ double bone_cost(const CostContext& c, const Candidate& a, const Candidate& b, d
   if (orientation_violated(a, b)) return std::numeric_limits<double>::infinity();
   const double sigma = c.sigma();
   const double drawn = (a.position - b.position).norm();
-  const double s = drawn > length ? sigma / 3.0 : sigma;
   const double dl = drawn - length;
-  const double c_l = 1.0 - std::exp(-dl * dl / (2 * s * s));
+  double c_l = 0.0;
+  if (c.options.additive_length) {
+    const double s = drawn > length ? sigma / 3.0 : c.options.foreshortening_sigma * sigma;
+    c_l = std::min(c.options.max_length_cost, dl * dl / (2 * s * s));
+  } else {
+    const double s = drawn > length ? sigma / 3.0 : sigma;
+    c_l = 1.0 - std::exp(-dl * dl / (2 * s * s));
+  }
 
   const bool shared = a.contour >= 0 && a.contour == b.contour;
   double c_cf = 1.0;
@@ -71,7 +77,18 @@ double bone_cost(const CostContext& c, const Candidate& a, const Candidate& b, d
     const Vec2 d = (b.position - a.position) / drawn;
     if (!c.strokes->ray_hits(a.position, d, drawn).empty()) c_c = 1.0;
   }
-  return 1.0 - (1.0 - c_l) * (1.0 - c_cf) * (1.0 - c.options.consistency_weight * c_c);
+  const double contour = 1.0 - (1.0 - c_cf) * (1.0 - c.options.consistency_weight * c_c);
+  return c.options.additive_length ? contour + c_l
+                                   : 1.0 - (1.0 - c_l) * (1.0 - c_cf) *
+                                               (1.0 - c.options.consistency_weight * c_c);
+}
+
+double upright_cost(const CostOptions& o, const Candidate& a, const Candidate& b, double bind_up) {
+  const Vec2 d = b.position - a.position;
+  const double n = d.norm();
+  if (n < 1e-12) return 0.0;
+  const double drawn_up = -d.y() / n;  // drawing y points down
+  return o.upright_weight * std::max(0.0, -drawn_up * bind_up);
 }
 
 }  // namespace sketchlift::gesture

@@ -19,6 +19,23 @@ struct CostOptions {
   double terminal_fraction = 0.15; ///< terminals need 15% of their circle matched (5.5.2)
   double sigma_fraction = 0.04;    ///< sigma = 4% of the bbox diagonal (5.5.3 conformity, lengths)
   double consistency_weight = 0.9; ///< W_c, eq. 5.3
+  /// true: E(i, j) = [1 - (1 - C_cf)(1 - W_c C_c)] + C_l, the length preference added to the
+  /// contour terms; false: eq. 5.3's product, where a bone whose end-joints share no
+  /// contour costs 1 whatever its drawn length. Ours: on drawings whose contours break at
+  /// every visibility change most bones share none, and the product let the skeleton
+  /// collapse; the sum keeps the length preference in force.
+  bool additive_length = true;
+  /// With additive_length, C_l = min(max_length_cost, (l' - l)^2 / 2 s^2), s = sigma / 3 when
+  /// stretched (thesis) and foreshortening_sigma * sigma when foreshortened. Ours: a
+  /// saturating C_l (at most 1, like eq. 5.2) ties a collapsed bone with a correct bone
+  /// that shares no contour.
+  double foreshortening_sigma = 2.0;
+  /// Weight of the upright prior: a bone drawn pointing up where its bind bone points down
+  /// (or the reverse) pays upright_weight * |cos| of the reversal times the bind bone's
+  /// vertical share. Ours: drawings are upright, and nothing else in eq. 5.4 tells a spine
+  /// from a leg at the root, whose sibling triplets the exact DP does not score.
+  double upright_weight = 1.0;
+  double max_length_cost = 9.0;
   double angle_sigma_shared = M_PI / 3;  ///< sigma_a when the three joints share a contour (5.5.3)
   double angle_sigma_other = M_PI / 6;   ///< sigma_a otherwise
 };
@@ -64,6 +81,10 @@ bool orientation_violated(const Candidate& a, const Candidate& b);
 ///    (the bridge is straight); 1 without a shared contour.
 ///  - C_c: 1 when the bone crosses a stroke or the two originating contours differ.
 double bone_cost(const CostContext& c, const Candidate& a, const Candidate& b, double length);
+
+/// The upright prior of CostOptions::upright_weight for the bone a -> b whose bind vector's
+/// vertical share (model up, unit bone) is `bind_up` in [-1, 1].
+double upright_cost(const CostOptions& o, const Candidate& a, const Candidate& b, double bind_up);
 
 /// C_n of 5.5.3: 1 - exp(-(gamma - gamma')^2 / 2 sigma_a^2) for the 2D angle gamma at
 /// `centre` between the bones to `a` and `b`, and the bind angle gamma'.

@@ -30,6 +30,7 @@ std::vector<double> extremum_distance(const ContourSamples& cs, const Drawing* d
 }
 
 std::vector<Candidate> grid_candidates(const ContourSamples& cs, double radius, int max_count) {
+  if (max_count <= 0) return {};
   double step = cs.epsilon;
   const double w = std::max(cs.bbox.width, cs.epsilon), h = std::max(cs.bbox.height, cs.epsilon);
   while ((std::floor(w / step) + 1) * (std::floor(h / step) + 1) > max_count) step *= 1.25;

@@ -20,13 +20,13 @@ struct SolutionSpaceOptions {
   int max_radii = 3;
   /// Tangent locations kept per joint, best unary cost first, after consolidation: the
   /// bound that keeps the dynamic program O(K^3) per bone. Ours.
-  int max_contour_candidates = 40;
+  int max_contour_candidates = 64;
   /// Grid locations per joint: the epsilon grid of 5.5.1, coarsened until at most this many.
-  int max_grid_candidates = 32;
+  int max_grid_candidates = 40;
   /// Consolidation (5.5.1): of two tangent locations closer than this * epsilon on the same
   /// contour and side, the one whose sample lies nearer a curvature extremum is kept
   /// (cost decides first). Ours (the thesis compares aligned sets).
-  double consolidate_fraction = 1.0;
+  double consolidate_fraction = 2.0;
 };
 
 /// Potential locations of one embedded joint; tangent ones first, then the grid.

@@ -30,6 +30,12 @@ double bind_angle(const GestureSkeleton& s, int g, int p, int i) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
+/// Vertical share of the bind bone parent(i) -> i along the rig's up (model +Y).
+double bind_up(const GestureSkeleton& s, int i) {
+  const Vec3 b = s.bind[s.node_joint[i]] - s.bind[s.node_joint[s.node_parent[i]]];
+  return b.norm() > 0 ? b.y() / b.norm() : 0.0;
+}
+
 bool shares_contour(const Candidate& a, const Candidate& b, const Candidate& c) {
   return a.contour >= 0 && a.contour == b.contour && b.contour == c.contour;
 }
@@ -70,11 +76,13 @@ TreeMrf matching_mrf(const EmbeddingInput& input, const Deadline* deadline) {
     const auto& cp = cand[p].list;
     const auto& ci = cand[i].list;
     const double length = s.node_length[i] * input.scale;
+    const double up = bind_up(s, i);
     Eigen::MatrixXd m(cp.size(), ci.size());
     Eigen::MatrixXd d(cp.size(), ci.size());
     for (size_t a = 0; a < cp.size(); ++a)
       for (size_t b = 0; b < ci.size(); ++b) {
-        m(a, b) = bone_cost(input.costs, cp[a], ci[b], length);
+        m(a, b) = bone_cost(input.costs, cp[a], ci[b], length) +
+                  upright_cost(input.costs.options, cp[a], ci[b], up);
         const Vec2 v = ci[b].position - cp[a].position;
         d(a, b) = std::atan2(v.y(), v.x());
       }
@@ -110,7 +118,8 @@ double matching_energy(const EmbeddingInput& input, const std::vector<Candidate>
     e += j[i].unary;
     const int p = s.node_parent[i];
     if (p < 0) continue;
-    e += bone_cost(input.costs, j[p], j[i], s.node_length[i] * input.scale);
+    e += bone_cost(input.costs, j[p], j[i], s.node_length[i] * input.scale) +
+         upright_cost(input.costs.options, j[p], j[i], bind_up(s, i));
     const int g = s.node_parent[p];
     if (g < 0) continue;
     const double gamma = angle_at(j[p].position, j[g].position, j[i].position);
@@ -233,7 +242,9 @@ Embedding embed_skeleton(const EmbeddingInput& input, const EmbeddingOptions& op
       best_ok = ok;
     }
   };
-  while (!queue.empty() && tried < options.max_assignments && !best_ok) {
+  // The unrestricted minimum of E_match first (every terminal free), then the assignments.
+  try_tuple(Tuple{});
+  while (!queue.empty() && tried < options.max_assignments) {
     Tuple x = queue.top().second;
     queue.pop();
     for (size_t t = 0; t < x.size(); ++t) {
@@ -248,7 +259,7 @@ Embedding embed_skeleton(const EmbeddingInput& input, const EmbeddingOptions& op
     }
     try_tuple(x);
   }
-  for (size_t k = 0; k < deferred.size() && tried < options.max_assignments && !best_ok; ++k)
+  for (size_t k = 0; k < deferred.size() && tried < options.max_assignments; ++k)
     try_tuple(deferred[k]);
   if (!std::isfinite(best.energy))
     throw Unsolvable("/drawing", "no embedding of the skeleton on the drawing satisfies the "

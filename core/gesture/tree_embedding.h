@@ -21,12 +21,12 @@ struct EmbeddingOptions {
   /// "occluded"). Ours: the thesis finds about a dozen below-maximum ones.
   int terminal_choices = 4;
   /// Terminal assignments tried before the best one found is taken. Ours (the bound).
-  int max_assignments = 10;
+  int max_assignments = 4;
   double overlap_penalty = 10.0;  ///< thesis 5.5.4
   double min_coverage = 0.85;     ///< thesis 5.5.4
   /// A contour sample is covered when it lies within this many joint radii (plus epsilon) of
   /// an embedded bone or joint. Ours: the thesis' contour-segment association, as a distance.
-  double coverage_radii = 1.5;
+  double coverage_radii = 1.0;
   int max_permutations = 16;      ///< symmetric permutations evaluated (5.5.5). Ours (the bound).
 };
 

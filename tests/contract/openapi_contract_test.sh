@@ -54,6 +54,18 @@ request POST /v1/quadrangulate 422 "${json[@]}" --data '{"curves": "nope"}'
 request POST /v1/quadrangulate 422 "${json[@]}" \
   --data '{"curves":[{"id":"a","points":[[0,0,0],[1,0,0]]}],"cycles":[["a","c9"]]}'
 request POST /v1/quadrangulate 415 -H 'Content-Type: image/png' --data 'x'
+
+# pose-from-gesture: a ground-truth drawing of a shared rig, as multipart and as JSON.
+rig="$src/../shared/data/rigs/RiggedFigure.glb"
+"$bin" render-contours "$rig" --view 90,5,0 --height 600 -o "$work/figure.svg" 2>/dev/null
+node -e 'const fs=require("fs");fs.writeFileSync(process.argv[3],JSON.stringify({rig:{glb_base64:fs.readFileSync(process.argv[1]).toString("base64")},drawing:{svg:fs.readFileSync(process.argv[2],"utf8")},options:{candidates:2}}))' \
+  "$rig" "$work/figure.svg" "$work/pose.json"
+request POST /v1/pose-from-gesture 200 -F "rig=@$rig" -F "drawing=@$work/figure.svg"
+request POST '/v1/pose-from-gesture?diagnostics=svg' 200 "${json[@]}" --data-binary "@$work/pose.json"
+request POST '/v1/pose-from-gesture?format=glb' 200 -F "rig=@$rig" -F "drawing=@$work/figure.svg"
+request POST /v1/pose-from-gesture 422 "${json[@]}" --data '{"rig":{"glb_base64":""},"drawing":{"svg":"<svg/>"},"extra":1}'
+request POST /v1/pose-from-gesture 400 "${json[@]}" --data '{"rig": '
+request POST /v1/pose-from-gesture 415 -H 'Content-Type: image/png' --data 'x'
 echo "]" >> "$cases"
 
 node "$src/tools/check-openapi-response.mjs" "$src/openapi.yaml" "$cases"

@@ -1,0 +1,146 @@
+// tests/core/embedding_costs_test.cpp — the unary and bone costs of thesis 5.5.2–5.5.3.
+#include "core/gesture/embedding_costs.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/geometry/point_grid2.h"
+#include "core/geometry/segment_index2.h"
+#include "core/gesture/contour_samples.h"
+
+namespace sketchlift::gesture {
+namespace {
+
+Drawing circle_and_line(const Vec2& centre, double r) {
+  Drawing d;
+  Polyline2 circle;
+  for (int k = 0; k < 120; ++k) {
+    const double t = 2 * M_PI * k / 120;
+    circle.push_back(centre + r * Vec2(std::cos(t), std::sin(t)));
+  }
+  d.strokes.push_back(circle);
+  d.closed.push_back(true);
+  // A long stroke far away, so the drawing (and epsilon) is not the circle's alone.
+  d.strokes.push_back({Vec2(0, 400), Vec2(400, 400)});
+  d.closed.push_back(false);
+  return d;
+}
+
+struct Fixture {
+  explicit Fixture(const Drawing& drawing)
+      : d(drawing), samples(contour_samples(d)), grid(samples.points, samples.epsilon),
+        strokes(d.strokes, d.closed) {
+    c.drawing = &d;
+    c.samples = &samples;
+    c.sample_grid = &grid;
+    c.strokes = &strokes;
+  }
+  Drawing d;
+  ContourSamples samples;
+  geometry::PointGrid2 grid;
+  geometry::SegmentIndex2 strokes;
+  CostContext c;
+};
+
+TEST(CircleAlignment, ADrawnCircleOfRadiusRAttractsAJointOfRadiusR) {
+  const Vec2 centre(150, 120);
+  const double r = 40;
+  Fixture f(circle_and_line(centre, r));
+  EXPECT_LT(circle_alignment(f.c, centre, r, true), 0.1);
+  // The same place is a poor fit for a joint of another radius ...
+  EXPECT_GT(circle_alignment(f.c, centre, 0.6 * r, true), 0.85);
+  EXPECT_GT(circle_alignment(f.c, centre, 1.5 * r, false), 0.85);
+  // ... and the best place for radius r, over a grid around the circle, is its centre.
+  Vec2 best = Vec2::Zero();
+  double best_cost = 2.0;
+  for (double x = centre.x() - r; x <= centre.x() + r; x += 2.0)
+    for (double y = centre.y() - r; y <= centre.y() + r; y += 2.0) {
+      const double cost = circle_alignment(f.c, Vec2(x, y), r, false);
+      if (cost < best_cost) { best_cost = cost; best = Vec2(x, y); }
+    }
+  EXPECT_LT((best - centre).norm(), f.samples.epsilon);
+}
+
+TEST(CircleAlignment, ATerminalMatchedBelowFifteenPercentCostsTheMaximum) {
+  // A short arc: 5% of a circle.
+  Drawing d;
+  Polyline2 arc;
+  for (int k = 0; k <= 12; ++k) {
+    const double t = 0.1 * M_PI * k / 12;
+    arc.push_back(Vec2(100, 100) + 40 * Vec2(std::cos(t), std::sin(t)));
+  }
+  d.strokes.push_back(arc);
+  d.closed.push_back(false);
+  d.strokes.push_back({Vec2(0, 300), Vec2(300, 300)});
+  d.closed.push_back(false);
+  Fixture f(d);
+  EXPECT_EQ(circle_alignment(f.c, Vec2(100, 100), 40, true), 1.0);
+  EXPECT_LT(circle_alignment(f.c, Vec2(100, 100), 40, false), 0.95);
+}
+
+TEST(BoneCost, OrientationConstraintRejectsAFlippedBone) {
+  Drawing d;
+  d.strokes.push_back({Vec2(0, 0), Vec2(200, 0)});
+  d.closed.push_back(false);
+  d.strokes.push_back({Vec2(0, 100), Vec2(200, 100)});
+  d.closed.push_back(false);
+  Fixture f(d);
+  // Two samples on the first stroke, 100 apart.
+  const auto& on_first = f.samples.stroke_samples[0];
+  const int i = on_first[on_first.size() / 4], j = on_first[3 * on_first.size() / 4];
+  auto at = [&](int sample, int side) {
+    Candidate c;
+    c.sample = sample;
+    c.side = side;
+    c.contour = f.samples.samples[sample].contour;
+    c.radius = 10;
+    c.position = f.samples.samples[sample].point + side * 10.0 * f.samples.samples[sample].normal;
+    return c;
+  };
+  const double length = (f.samples.samples[i].point - f.samples.samples[j].point).norm();
+  const double same_side = bone_cost(f.c, at(i, 1), at(j, 1), length);
+  EXPECT_TRUE(std::isfinite(same_side));
+  EXPECT_LT(same_side, 0.05);  // straight contour, exact length, no crossing
+  EXPECT_TRUE(std::isinf(bone_cost(f.c, at(i, 1), at(j, -1), length)));
+  EXPECT_TRUE(std::isinf(bone_cost(f.c, at(i, -1), at(j, 1), length)));
+  // A bone crossing a stroke pays the consistency penalty.
+  Candidate far = at(j, 1);
+  far.position.y() = 150;  // beyond the second stroke
+  far.contour = -1;
+  far.sample = -1;
+  EXPECT_GT(bone_cost(f.c, at(i, 1), far, (far.position - at(i, 1).position).norm()), 0.85);
+}
+
+TEST(BoneCost, StretchingCostsMoreThanForeshortening) {
+  Drawing d;
+  d.strokes.push_back({Vec2(0, 0), Vec2(200, 0)});
+  d.closed.push_back(false);
+  Fixture f(d);
+  const auto& on = f.samples.stroke_samples[0];
+  auto at = [&](int sample) {
+    Candidate c;
+    c.sample = sample;
+    c.side = 1;
+    c.contour = f.samples.samples[sample].contour;
+    c.position = f.samples.samples[sample].point + 10.0 * f.samples.samples[sample].normal;
+    return c;
+  };
+  const Candidate a = at(on[on.size() / 4]), b = at(on[3 * on.size() / 4]);
+  const double drawn = (a.position - b.position).norm();
+  const double sigma = f.c.sigma();
+  const double stretched = bone_cost(f.c, a, b, drawn - 0.5 * sigma);  // drawn longer than the bone
+  const double shortened = bone_cost(f.c, a, b, drawn + 0.5 * sigma);  // drawn foreshortened
+  EXPECT_GT(stretched, shortened);
+  EXPECT_GT(shortened, 0.01);
+}
+
+TEST(AngleCost, ZeroAtTheBindAngleAndGrowingAway) {
+  CostOptions o;
+  EXPECT_EQ(angle_cost(1.0, 1.0, true, o), 0.0);
+  EXPECT_LT(angle_cost(1.5, 1.0, true, o), angle_cost(1.5, 1.0, false, o));
+  EXPECT_NEAR(angle_at(Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)), M_PI / 2, 1e-12);
+}
+
+}  // namespace
+}  // namespace sketchlift::gesture
