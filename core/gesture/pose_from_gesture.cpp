@@ -36,13 +36,14 @@ class StageClock {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-/// Largest extent of the bind-pose character (skinned vertices, or joints without meshes).
-double rig_extent(const rig::Rig& rig, const GestureSkeleton& s) {
+/// Extent of the bind-pose character (skinned vertices, or joints without meshes) along
+/// the rig's world up (+Y, glTF): the drawn height of an upright character.
+double rig_height(const rig::Rig& rig, const GestureSkeleton& s) {
   std::vector<Vec3> points = s.bind;
   if (!rig.meshes.empty()) points = rig::skin_rig(rig, rig::bind_world_transforms(rig)).vertices;
-  Vec3 lo = points[0], hi = points[0];
-  for (const Vec3& p : points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
-  return (hi - lo).maxCoeff();
+  double lo = points[0].y(), hi = points[0].y();
+  for (const Vec3& p : points) { lo = std::min(lo, p.y()); hi = std::max(hi, p.y()); }
+  return hi - lo;
 }
 
 /// The character's front in the rig's world frame: where its feet point for a humanoid
@@ -143,8 +144,10 @@ PoseFromGesture pose_from_gesture(const rig::Rig& rig, const Drawing& drawing,
   out.skeleton = gesture_skeleton(rig, o.skeleton);
   const GestureSkeleton& skeleton = out.skeleton;
   const std::vector<JointRadius> radii = joint_radii(rig, o.radii);
-  const double extent = rig_extent(rig, skeleton);
-  const double drawn_extent = std::max(box.width, box.height);
+  const double extent = rig_height(rig, skeleton);
+  const double drawn_extent = box.height;
+  if (!(extent > 0)) throw InvalidInput("/rig", "the bind-pose character has no height along +Y");
+  if (!(drawn_extent > 0)) throw InvalidInput("/drawing", "the drawing's strokes have no height");
   if (o.scale) {
     if (!(*o.scale > 0) || !std::isfinite(*o.scale))
       throw InvalidInput("/camera/scale", "camera.scale must be a positive number");
@@ -168,7 +171,7 @@ PoseFromGesture pose_from_gesture(const rig::Rig& rig, const Drawing& drawing,
   clock.done("contour_samples");
   EmbeddingRun run;
   embed_at_scale(drawing, skeleton, radii, out.scale, o, deadline, clock, samples, run);
-  if (out.scale_estimated) {
+  if (out.scale_estimated && o.rescale_tolerance > 0) {
     // The torso, which the pose barely changes, tells the scale better than the drawing's extent.
     const std::vector<Vec2> x = positions(run.embedding);
     const ViewFit fit = fit_views(skeleton, x, out.scale, o.view).front();

@@ -44,9 +44,11 @@ struct PoseFromGestureOptions {
   /// With a given scale, a drawing whose extent differs from the scaled rig's by more than
   /// this factor is refused (InvalidInput at /camera/scale). Ours.
   double max_scale_mismatch = 3.0;
-  /// When the scale is estimated: a second embedding runs if the view fit's scale differs
-  /// from the first estimate by more than this fraction. Ours.
-  double rescale_tolerance = 0.15;
+  /// When the scale is estimated (drawing height over the bind character's height along +Y):
+  /// a second embedding runs if the scale of the torso in the fitted view differs from that
+  /// estimate by more than this fraction; 0 turns the second pass off (the default: a poor
+  /// first embedding made the estimate worse on the ground-truth suite). Ours.
+  double rescale_tolerance = 0.0;
   int candidates = 1;               ///< distinct poses to return (API.md options.candidates)
   int permutations_lifted = 3;      ///< symmetric permutations lifted to 3D and ranked. Ours.
   double twist_weight = 1.0;        ///< ranking: per radian of torso twist (5.5.5). Ours.

@@ -115,3 +115,60 @@ TEST(PoseFromGestureEndpoint, CountsOverTheLimitsAreTooLarge) {
 
 }  // namespace
 }  // namespace sketchlift::api
+
+namespace sketchlift::api {
+namespace {
+
+TEST(PoseFromGestureEndpoint, AnswersAGroundTruthDrawingDeterministicallyInEveryFormat) {
+  const std::string glb = testing::shared_rig_bytes("RiggedFigure.glb");
+  const rig::Rig rig = read_rig_glb(glb, Limits{});
+  const testing::DrawnPose truth = testing::drawn_pose(rig, "walking");
+  json body = testing::pose_request(glb, truth.svg);
+  body["options"]["candidates"] = 2;
+  const json a = json::parse(call(body).body);
+  const json b = json::parse(call(body).body);
+  ASSERT_EQ(a["joints"].size(), rig.joints.size());
+  EXPECT_EQ(a["joints"], b["joints"]);              // same request, same pose
+  EXPECT_EQ(a["embedding_2d"], b["embedding_2d"]);
+  EXPECT_EQ(a["view_from_model"].size(), 16u);
+  EXPECT_GE(a["candidates"].size(), 1u);
+  EXPECT_LE(a["candidates"].size(), 2u);
+  EXPECT_EQ(a["candidates"][0]["joints"], a["joints"]);
+  EXPECT_TRUE(a["camera"]["estimated"].get<bool>());
+  // Every position is view_from_model applied to the posed rig: the embedded joints'
+  // depths are finite and the rotations unit quaternions.
+  for (const auto& j : a["joints"]) {
+    const auto q = j["rotation"];
+    const double n = std::sqrt(q[0].get<double>() * q[0].get<double>() + q[1].get<double>() * q[1].get<double>() +
+                               q[2].get<double>() * q[2].get<double>() + q[3].get<double>() * q[3].get<double>());
+    EXPECT_NEAR(n, 1.0, 1e-6);
+    for (const auto& x : j["position"]) EXPECT_TRUE(std::isfinite(x.get<double>()));
+  }
+  // The estimated scale is the drawing's height over the bind character's (within 10%).
+  EXPECT_NEAR(a["camera"]["scale"].get<double>() / truth.scale, 1.0, 0.1);
+  // GLB: the input rig with the reported node rotations.
+  const std::string posed = call(body, OutputFormat::glb).body;
+  ASSERT_EQ(posed.substr(0, 4), "glTF");
+  const rig::Rig back = read_rig_glb(posed, Limits{});
+  ASSERT_EQ(back.joints.size(), rig.joints.size());
+  for (std::size_t j = 0; j < back.joints.size(); ++j) {
+    const Eigen::Quaterniond q = back.joints[j].rest.rotation.normalized();
+    const auto r = a["joints"][j]["rotation"];
+    const double dot = std::abs(q.x() * r[0].get<double>() + q.y() * r[1].get<double>() +
+                                q.z() * r[2].get<double>() + q.w() * r[3].get<double>());
+    EXPECT_NEAR(dot, 1.0, 1e-5) << "joint " << j;
+  }
+  // glTF JSON and the diagnostics SVG.
+  const json gltf = json::parse(call(body, OutputFormat::gltf).body);
+  EXPECT_EQ(gltf["skins"][0]["joints"].size(), rig.joints.size());
+  RequestContext c;
+  c.diagnostics_svg = true;
+  const json d = json::parse(pose_from_gesture_endpoint(body.dump(), "application/json", c).body);
+  const std::string svg = d["diagnostics"]["svg"];
+  EXPECT_NE(svg.find("class=\"joint\""), std::string::npos);
+  EXPECT_NE(svg.find("class=\"bone\""), std::string::npos);
+  EXPECT_THROW(call(body, OutputFormat::obj), InvalidInput);
+}
+
+}  // namespace
+}  // namespace sketchlift::api

@@ -100,6 +100,24 @@ TEST_F(PoseFromGestureHttp, UnknownMemberIs422AndUnknownPartToo) {
   EXPECT_EQ(first_pointer(expect_problem(r, 422, "invalid-input")), "/pose");
 }
 
+TEST_F(PoseFromGestureHttp, MultipartGroundTruthDrawingIsPosed) {
+  const rig::Rig rig = t::shared_rig("RiggedFigure.glb");
+  const t::DrawnPose truth = t::drawn_pose(rig, "standing");
+  auto r = post_multipart(figure_, truth.svg);
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  EXPECT_EQ(r->get_header_value("Content-Type"), "application/json");
+  const json doc = json::parse(r->body);
+  EXPECT_EQ(doc["joints"].size(), rig.joints.size());
+  EXPECT_GT(doc["stats"]["coverage"].get<double>(), 0.0);
+  auto g = post_multipart(figure_, truth.svg, "?format=glb");
+  ASSERT_TRUE(g);
+  EXPECT_EQ(g->status, 200);
+  EXPECT_EQ(g->get_header_value("Content-Type"), "model/gltf-binary");
+  EXPECT_EQ(g->body.substr(0, 4), "glTF");
+  expect_alive(server_);
+}
+
 TEST(PoseFromGestureHttpLimits, TooManyStrokesAndTooLargeBodiesAre413) {
   TestServer server(test_settings(), default_endpoints());
   json body = t::pose_request("x", kSquare);
