@@ -1,32 +1,27 @@
 #include "core/quad/interval_assignment.h"
 
+#include <Eigen/Core>
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <stdexcept>
 
+#include "core/errors.h"
+#include "core/solve/integer_program.h"
 #include "core/union_find.h"
 
 namespace sketchlift::quad {
 namespace {
 
-}  // namespace
-
-IntervalAssignment assign_intervals(const std::vector<int>& minimum,
-                                    const std::vector<double>& length,
-                                    const std::vector<SumConstraint>& constraints,
-                                    const IntervalOptions& options, const Deadline& deadline) {
+/// The greedy of assign_intervals() (steps 1 and 2): counts per span.
+std::vector<int> greedy_intervals(const std::vector<int>& minimum, const std::vector<double>& length,
+                                  const std::vector<SumConstraint>& constraints,
+                                  const IntervalOptions& options, const Deadline& deadline) {
   const size_t n = minimum.size();
-  if (length.size() != n) throw std::invalid_argument("assign_intervals: length size mismatch");
-  for (const SumConstraint& c : constraints) {
-    for (const auto& side : c.sides) {
-      for (int s : side) {
-        if (s < 0 || static_cast<size_t>(s) >= n) {
-          throw std::invalid_argument("assign_intervals: span index out of range");
-        }
-      }
-    }
-  }
   // (1) Single span = single span: the same class.
   UnionFind uf(n);
   for (const SumConstraint& c : constraints) {
@@ -108,12 +103,173 @@ IntervalAssignment assign_intervals(const std::vector<int>& minimum,
     if (!dropped) break;
   }
 
-  IntervalAssignment out;
-  out.count.resize(n);
-  for (size_t s = 0; s < n; ++s) out.count[s] = cls_count[static_cast<size_t>(uf.find(static_cast<int>(s)))];
-  for (size_t k = 0; k < cc.size(); ++k) {
-    if (sum(cc[k].mult[0]) != sum(cc[k].mult[1])) out.violated.push_back(static_cast<int>(k));
+  std::vector<int> count(n);
+  for (size_t s = 0; s < n; ++s) count[s] = cls_count[static_cast<size_t>(uf.find(static_cast<int>(s)))];
+  return count;
+}
+
+void check_indices(size_t n, const std::vector<double>& length, const std::vector<SumConstraint>& constraints) {
+  if (length.size() != n) throw std::invalid_argument("assign_intervals: length size mismatch");
+  for (const SumConstraint& c : constraints) {
+    for (const auto& side : c.sides) {
+      for (int s : side) {
+        if (s < 0 || static_cast<size_t>(s) >= n) throw std::invalid_argument("assign_intervals: span index out of range");
+      }
+    }
   }
+}
+
+/// sides[0] - sides[1] at `count`.
+long long difference(const SumConstraint& c, const std::vector<int>& count) {
+  long long d = 0;
+  for (int s : c.sides[0]) d += count[static_cast<size_t>(s)];
+  for (int s : c.sides[1]) d -= count[static_cast<size_t>(s)];
+  return d;
+}
+
+/// One connected system: constraints sharing spans, directly or through others.
+struct ConstraintSystem {
+  std::vector<int> spans;        ///< ascending
+  std::vector<int> constraints;  ///< ascending
+};
+
+/// The connected systems of `constraints` over spans, in order of their first constraint.
+/// Spans in no constraint belong to none. O(total side length).
+std::vector<ConstraintSystem> constraint_systems(size_t n, const std::vector<SumConstraint>& constraints) {
+  UnionFind uf(n);
+  std::vector<char> used(n, 0);
+  for (const SumConstraint& c : constraints) {
+    int first = -1;
+    for (const auto& side : c.sides) {
+      for (int s : side) {
+        used[static_cast<size_t>(s)] = 1;
+        if (first < 0) first = s;
+        uf.unite(first, s);
+      }
+    }
+  }
+  std::map<int, size_t> system_of_root;  // root span -> index into out
+  std::vector<ConstraintSystem> out;
+  for (size_t k = 0; k < constraints.size(); ++k) {
+    const SumConstraint& c = constraints[k];
+    const int any = !c.sides[0].empty() ? c.sides[0][0] : !c.sides[1].empty() ? c.sides[1][0] : -1;
+    if (any < 0) continue;  // both sides empty: trivially equal
+    const auto [it, fresh] = system_of_root.try_emplace(uf.find(any), out.size());
+    if (fresh) out.emplace_back();
+    out[it->second].constraints.push_back(static_cast<int>(k));
+  }
+  for (size_t s = 0; s < n; ++s) {
+    if (used[s]) out[system_of_root.at(uf.find(static_cast<int>(s)))].spans.push_back(static_cast<int>(s));
+  }
+  return out;
+}
+
+/// The thesis' integer program restricted to one system, solved by CBC from `count` (the
+/// greedy's counts, a feasible start). Writes the solution's counts into `count`; returns
+/// whether CBC proved it optimal. Throws what solve_ip() throws.
+bool solve_system(const ConstraintSystem& system, const std::vector<int>& lo,
+                  const std::vector<SumConstraint>& constraints, const IntervalOptions& options,
+                  double seconds, std::vector<int>& count) {
+  // Every count stays below (1 + max_growth) x the largest minimum of its system, plus 8,
+  // and above what the greedy gave it; the tighter the bound, the tighter the "unequal" rows.
+  int largest = 1;
+  for (int s : system.spans) largest = std::max({largest, lo[static_cast<size_t>(s)], count[static_cast<size_t>(s)]});
+  const int upper = static_cast<int>(std::min(
+      (1.0 + options.max_growth) * static_cast<double>(largest) + 8.0, static_cast<double>(std::numeric_limits<int>::max() / 64)));
+  solve::IpBuilder b;
+  std::map<int, int> var;  // span -> variable
+  std::vector<double> start;
+  for (int s : system.spans) {
+    const double m = lo[static_cast<size_t>(s)];
+    var[s] = b.add_variable(m, std::max<double>(upper, m), 1.0 / m, true);
+    start.push_back(count[static_cast<size_t>(s)]);
+  }
+  for (int k : system.constraints) {
+    std::map<int, double> coef;  // a span on both sides cancels
+    for (int s : constraints[static_cast<size_t>(k)].sides[0]) coef[var.at(s)] += 1.0;
+    for (int s : constraints[static_cast<size_t>(k)].sides[1]) coef[var.at(s)] -= 1.0;
+    solve::LinearTerms row;
+    double reach = 0.0;  // bound on |sides[0] - sides[1]|, in units of `upper`
+    for (const auto& [j, a] : coef) {
+      if (a != 0.0) row.push_back({j, a});
+      reach += std::abs(a);
+    }
+    const double d = static_cast<double>(difference(constraints[static_cast<size_t>(k)], count));
+    // sides[0] - sides[1] + over - under = 0; the slacks are integral at every vertex.
+    const int over = b.add_variable(0.0, std::numeric_limits<double>::infinity(), 1.0, false);
+    const int under = b.add_variable(0.0, std::numeric_limits<double>::infinity(), 1.0, false);
+    row.push_back({over, 1.0});
+    row.push_back({under, -1.0});
+    b.add_equality(row, 0.0);
+    // over + under <= big * unequal: a mismatch of any size makes the constraint unequal.
+    const double big = static_cast<double>(upper) * std::max(reach, 1.0);
+    const int unequal = b.add_variable(0.0, 1.0, options.mismatch_weight, true);
+    b.add_row({{over, 1.0}, {under, 1.0}, {unequal, -big}}, -std::numeric_limits<double>::infinity(), 0.0);
+    start.push_back(std::max(0.0, -d));
+    start.push_back(std::max(0.0, d));
+    start.push_back(d != 0.0 ? 1.0 : 0.0);
+  }
+  const solve::IntegerProgram ip = b.build();
+  solve::IpOptions o;
+  o.max_seconds = seconds;
+  o.max_nodes = options.solver_nodes;
+  const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(start.data(), static_cast<Eigen::Index>(start.size()));
+  const solve::IpSolution sol = solve::solve_ip(ip, o, nullptr, &x0);
+  for (int s : system.spans) count[static_cast<size_t>(s)] = static_cast<int>(sol.x[var.at(s)]);
+  return sol.status == solve::IpStatus::optimal;
+}
+
+}  // namespace
+
+double interval_cost(const std::vector<int>& minimum, const std::vector<SumConstraint>& constraints,
+                     const std::vector<int>& count, double mismatch_weight) {
+  double cost = 0.0;
+  for (const SumConstraint& c : constraints) {
+    const long long d = std::llabs(difference(c, count));
+    cost += (d != 0 ? mismatch_weight : 0.0) + static_cast<double>(d);
+  }
+  for (size_t s = 0; s < minimum.size(); ++s) {
+    const int m = std::max(minimum[s], 1);
+    cost += static_cast<double>(count[s] - m) / m;
+  }
+  return cost;
+}
+
+IntervalAssignment assign_intervals(const std::vector<int>& minimum,
+                                    const std::vector<double>& length,
+                                    const std::vector<SumConstraint>& constraints,
+                                    const IntervalOptions& options, const Deadline& deadline) {
+  const size_t n = minimum.size();
+  check_indices(n, length, constraints);
+  IntervalAssignment out;
+  out.count = greedy_intervals(minimum, length, constraints, options, deadline);
+  out.method = IntervalMethod::greedy;
+  const double budget = std::min(options.solver_seconds, 0.5 * deadline.remaining_seconds());
+  if (options.use_solver && budget >= options.solver_min_seconds) {
+    std::vector<int> lo(n);
+    for (size_t s = 0; s < n; ++s) lo[s] = std::max(minimum[s], 1);
+    const Deadline::Clock::time_point begin = Deadline::Clock::now();
+    bool all_optimal = true, all_solved = true;
+    for (const ConstraintSystem& system : constraint_systems(n, constraints)) {
+      const double spent = std::chrono::duration<double>(Deadline::Clock::now() - begin).count();
+      if (budget - spent < options.solver_min_seconds) {
+        all_solved = false;
+        break;
+      }
+      std::vector<int> count = out.count;
+      try {
+        all_optimal &= solve_system(system, lo, constraints, options, budget - spent, count);
+      } catch (const Error&) {  // CBC failed or ran out of time: this system keeps the greedy
+        all_solved = false;
+        continue;
+      }
+      for (int s : system.spans) out.count[static_cast<size_t>(s)] = count[static_cast<size_t>(s)];
+    }
+    out.method = all_solved && all_optimal ? IntervalMethod::optimal : IntervalMethod::limited;
+  }
+  for (size_t k = 0; k < constraints.size(); ++k)
+    if (difference(constraints[k], out.count) != 0) out.violated.push_back(static_cast<int>(k));
+  out.cost = interval_cost(minimum, constraints, out.count, options.mismatch_weight);
   return out;
 }
 

@@ -683,7 +683,7 @@ Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const Quadrang
         constraints.push_back(std::move(sc));
       }
     }
-    const IntervalAssignment counts = assign_intervals(minimum, lengths, constraints, IntervalOptions{}, deadline);
+    const IntervalAssignment counts = assign_intervals(minimum, lengths, constraints, options.intervals, deadline);
     {
       double total = 0;
       for (const PatchLayout& p : patches) {

@@ -6,6 +6,7 @@
 #include "core/deadline.h"
 #include "core/quad/corners.h"
 #include "core/quad/curve_network.h"
+#include "core/quad/interval_assignment.h"
 #include "core/quad/quadrangulation.h"
 
 namespace sketchlift::quad {
@@ -29,6 +30,8 @@ struct QuadrangulateOptions {
   /// (thesis 3.3: 5 delta; the thesis' delta is the minimum spacing, ours the median, which a
   /// single doubled sample cannot drive to 0). 0 turns merging off.
   double break_merge_spacings = 5;
+  /// Network-wide interval assignment (thesis 3.3): CBC's integer program, greedy fallback.
+  IntervalOptions intervals;
 };
 
 /// Quadrangulates every cycle of `network` (cycles are found first when the list is empty)

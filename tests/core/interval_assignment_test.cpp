@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <random>
 
 namespace sketchlift::quad {
 namespace {
@@ -22,18 +24,35 @@ TEST(IntervalAssignment, SingleSpanSidesTakeTheLargestMinimum) {
   EXPECT_EQ(b.count[5], 12);
 }
 
-TEST(IntervalAssignment, MultiSpanSideIsDistributedToTheCoarsestSpan) {
+IntervalOptions greedy_only() {
+  IntervalOptions o;
+  o.use_solver = false;
+  return o;
+}
+
+TEST(IntervalAssignment, GreedyDistributesAMultiSpanSideToTheCoarsestSpan) {
   // Side {0} opposite side {1, 2}: 0 needs 10; 1 and 2 start at 3 and 4; the longer per
   // interval is raised each time: span 2 (2/4 > 1/3) to 5, to 6 (2/6 = 1/3: tie, lower id
   // wins), then span 1 to 4: 4 + 6 = 10.
   const std::vector<int> minimum{10, 3, 4};
   const std::vector<double> length{3.0, 1.0, 2.0};
   const std::vector<SumConstraint> c{{{{{0}, {1, 2}}}}};
-  const IntervalAssignment a = assign_intervals(minimum, length, c, {}, Deadline::never());
+  const IntervalAssignment a = assign_intervals(minimum, length, c, greedy_only(), Deadline::never());
+  EXPECT_EQ(a.method, IntervalMethod::greedy);
   EXPECT_TRUE(a.violated.empty());
   EXPECT_EQ(a.count[1] + a.count[2], 10);
   EXPECT_EQ(a.count[1], 4);
   EXPECT_EQ(a.count[2], 6);
+}
+
+TEST(IntervalAssignment, SolverRaisesTheSpanWithTheLargestTarget) {
+  // The same system through CBC: raising span 2 costs 1/4 per interval, span 1 1/3, so all
+  // three missing intervals go to span 2: 3 + 7 = 10, cost 3/4.
+  const IntervalAssignment a = assign_intervals({10, 3, 4}, {3.0, 1.0, 2.0}, {{{{{0}, {1, 2}}}}}, {}, Deadline::never());
+  EXPECT_EQ(a.method, IntervalMethod::optimal);
+  EXPECT_EQ(a.count, (std::vector<int>{10, 3, 7}));
+  EXPECT_TRUE(a.violated.empty());
+  EXPECT_NEAR(a.cost, 0.75, 1e-9);
 }
 
 TEST(IntervalAssignment, RaisesTheSingleSideWhenTheChainIsLonger) {
@@ -60,6 +79,89 @@ TEST(IntervalAssignment, ConflictIsReportedNotLooped) {
   EXPECT_LE(b.count[0] + b.count[1] + b.count[2], 4 + 4 + 1 + 4);
   EXPECT_EQ(b.count[3], b.count[4] + b.count[5]);
   EXPECT_EQ(b.count[3], 5);
+}
+
+TEST(IntervalAssignment, ConflictKeepsTheSmallestMismatch) {
+  // a = b + c and b = a + c cannot both hold (c >= 1). Keeping one and the mismatch of the
+  // other small: b = a + c with a = 5 (a raise of 1/4) leaves |a - b - c| = 2; a = b + c
+  // would need a = 7 (3/4) for the same mismatch.
+  const IntervalAssignment a =
+      assign_intervals({4, 6, 1}, {1, 1, 1}, {{{{{0}, {1, 2}}}}, {{{{1}, {0, 2}}}}}, {}, Deadline::never());
+  EXPECT_EQ(a.count, (std::vector<int>{5, 6, 1}));
+  EXPECT_EQ(a.violated, (std::vector<int>{0}));
+  EXPECT_NEAR(a.cost, 1000.0 + 2.0 + 1.0 / 4.0, 1e-9);
+}
+
+/// Smallest interval_cost() over counts in [max(min, 1), max(min, 1) + reach] per span.
+double brute_force_cost(const std::vector<int>& minimum, const std::vector<SumConstraint>& c, int reach) {
+  const size_t n = minimum.size();
+  std::vector<int> count(n);
+  for (size_t s = 0; s < n; ++s) count[s] = std::max(minimum[s], 1);
+  double best = interval_cost(minimum, c, count);
+  for (;;) {
+    size_t s = 0;
+    while (s < n && count[s] == std::max(minimum[s], 1) + reach) {
+      count[s] = std::max(minimum[s], 1);
+      ++s;
+    }
+    if (s == n) return best;
+    ++count[s];
+    best = std::min(best, interval_cost(minimum, c, count));
+  }
+}
+
+TEST(IntervalAssignment, CountsAreOptimalOnRandomSmallSystems) {
+  // Random systems of 4 spans and 3 constraints (sides of 1-3 spans, repeats allowed), the
+  // answer checked against enumeration of every count up to minimum + 24 (the optimum found
+  // lies inside that box, so the enumeration's minimum is the true one).
+  std::mt19937 rng(20261218);
+  std::uniform_int_distribution<int> min_dist(1, 6), span(0, 3), side_size(1, 3);
+  int greedy_worse = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<int> minimum(4);
+    for (int& m : minimum) m = min_dist(rng);
+    std::vector<SumConstraint> c(3);
+    for (SumConstraint& k : c)
+      for (auto& side : k.sides) {
+        const int size = side_size(rng);
+        for (int i = 0; i < size; ++i) side.push_back(span(rng));
+      }
+    const std::vector<double> length(minimum.begin(), minimum.end());
+    const IntervalAssignment a = assign_intervals(minimum, length, c, {}, Deadline::never());
+    constexpr int kReach = 24;
+    for (size_t s = 0; s < 4; ++s) ASSERT_LE(a.count[s], std::max(minimum[s], 1) + kReach) << "trial " << trial;
+    const double best = brute_force_cost(minimum, c, kReach);
+    EXPECT_NEAR(a.cost, best, 1e-6) << "trial " << trial;
+    EXPECT_EQ(a.method, IntervalMethod::optimal);
+    const IntervalAssignment g = assign_intervals(minimum, length, c, greedy_only(), Deadline::never());
+    EXPECT_GE(g.cost, best - 1e-6);
+    if (g.cost > best + 1e-6) ++greedy_worse;
+  }
+  EXPECT_GT(greedy_worse, 0);  // the instances include ones the greedy gets wrong
+}
+
+TEST(IntervalAssignment, SolverEqualisesWhatTheGreedyLeavesUnequal) {
+  // {2} = {0, 3}, {1, 0} = {2}, {3} = {0}, minimums 5, 3, 6, 5: span 2 must be 2 x span 0 and
+  // span 1 + span 0. The greedy raises span 0 on the short side of the second constraint
+  // (a tie with span 1, lower id first), which the first constraint doubles, and ends with a
+  // mismatch; the program keeps 0 = 3 = 5 and raises span 1 to 5 and span 2 to 10.
+  const std::vector<int> minimum{5, 3, 6, 5};
+  const std::vector<SumConstraint> c{{{{{2}, {0, 3}}}}, {{{{1, 0}, {2}}}}, {{{{3}, {0}}}}};
+  const std::vector<double> length{5, 3, 6, 5};
+  const IntervalAssignment g = assign_intervals(minimum, length, c, greedy_only(), Deadline::never());
+  EXPECT_FALSE(g.violated.empty());
+  const IntervalAssignment a = assign_intervals(minimum, length, c, {}, Deadline::never());
+  EXPECT_TRUE(a.violated.empty());
+  EXPECT_EQ(a.count, (std::vector<int>{5, 5, 10, 5}));
+  EXPECT_NEAR(a.cost, 2.0 / 3.0 + 4.0 / 6.0, 1e-9);
+}
+
+TEST(IntervalAssignment, NearDeadlineFallsBackToTheGreedy) {
+  IntervalOptions o;
+  o.solver_min_seconds = 1e9;  // no deadline ever leaves this much time
+  const IntervalAssignment a = assign_intervals({10, 3, 4}, {3.0, 1.0, 2.0}, {{{{{0}, {1, 2}}}}}, o, Deadline::never());
+  EXPECT_EQ(a.method, IntervalMethod::greedy);
+  EXPECT_EQ(a.count, (std::vector<int>{10, 4, 6}));
 }
 
 TEST(IntervalAssignment, RejectsBadIndices) {
