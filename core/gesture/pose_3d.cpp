@@ -246,10 +246,16 @@ Pose3d solve_pose_3d(const Pose3dInput& in, const Pose3dOptions& o, const Deadli
   for (int it = 0; it < o.max_iterations && st.variables > 0; ++it) {
     if (deadline) deadline->check("pose-from-gesture: 3D pose");
     out.iterations = it + 1;
-    const solve::QuadraticProgram qp = step_program(in, st, o, x, orders, alpha);
+    // Without the orders the step is one direct KKT solve; Ipopt runs only when that step
+    // violates a linearised order (the same minimiser when no order is active).
     solve::QpSolution sol;
     try {
-      sol = solve::solve_qp(qp, {}, deadline);
+      const solve::QuadraticProgram free = step_program(in, st, o, x, {}, alpha);
+      sol = solve::solve_qp(free, {}, deadline);
+      if (!orders.empty()) {
+        const solve::QuadraticProgram qp = step_program(in, st, o, x, orders, alpha);
+        if (qp.max_violation(sol.x) > 1e-9) sol = solve::solve_qp(qp, {}, deadline, &sol.x);
+      }
     } catch (const Unsolvable&) {
       if (orders.empty()) throw;
       orders.clear();  // contradicting orders: solve by the other cues alone
