@@ -17,7 +17,8 @@ using Endpoint = std::function<api::Encoded(std::string_view body, std::string_v
 /// default_endpoints().
 using EndpointTable = std::map<std::string, Endpoint, std::less<>>;
 
-/// The real table (server/endpoints.cpp): every /v1 route the API offers today.
-EndpointTable default_endpoints();
+/// The real table (server/endpoints.cpp): every /v1 route the API offers today. Experimental
+/// routes (pose-from-gesture) answer 404 problem+json saying why, unless `experimental`.
+EndpointTable default_endpoints(bool experimental = false);
 
 }  // namespace sketchlift::server

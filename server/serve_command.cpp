@@ -31,7 +31,7 @@ extern "C" void on_stop_signal(int sig) {
 /// Serves until SIGTERM or SIGINT, then drains (App::shutdown) and returns 0.
 int serve(const Settings& settings) {
   sem_init(&g_signalled, 0, 0);
-  App app(settings, default_endpoints());
+  App app(settings, default_endpoints(settings.experimental));
   const int port = app.bind();
   if (port < 0) {
     std::cerr << "sketchlift: cannot listen on " << settings.host << ':' << settings.port;

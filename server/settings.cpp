@@ -71,6 +71,9 @@ void add_settings_options(CLI::App& cmd, Settings& s) {
       ->envname("SKETCHLIFT_DRAIN_GRACE")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd.add_option("--retry-after", s.retry_after_seconds, "Retry-After seconds on 503")
       ->envname("SKETCHLIFT_RETRY_AFTER")->check(CLI::Range(0, 3600))->capture_default_str();
+  cmd.add_flag("--experimental", s.experimental,
+               "also serve experimental routes (POST /v1/pose-from-gesture)")
+      ->envname("SKETCHLIFT_EXPERIMENTAL");
   cmd.add_option("--api-key", s.api_key,
                  "require 'Authorization: Bearer <key>' (not on /livez /readyz /metrics)")
       ->envname("SKETCHLIFT_API_KEY");

@@ -34,6 +34,7 @@ struct Settings {
   std::size_t keep_alive_max_requests = 100; ///< --keep-alive-max: requests per connection
   double drain_grace_seconds = 20;         ///< --drain-grace: SIGTERM waits this long before cancelling solves
   int retry_after_seconds = 1;             ///< --retry-after: Retry-After on 503
+  bool experimental = false;               ///< --experimental, SKETCHLIFT_EXPERIMENTAL: serve experimental routes
   std::string api_key;                     ///< --api-key, SKETCHLIFT_API_KEY (empty: no auth)
   std::string cors_origins;                ///< --cors-origins, SKETCHLIFT_CORS_ORIGINS ("a,b" or "*")
   std::string log_level = "info";          ///< --log-level: trace debug info warn error off

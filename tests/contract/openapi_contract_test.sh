@@ -8,7 +8,7 @@ work="$(mktemp -d)"
 trap 'kill "$pid" 2>/dev/null || true; wait "$pid" 2>/dev/null || true; rm -rf "$work"' EXIT
 
 port=$(node -e 'const s=require("net").createServer().listen(0,"127.0.0.1",()=>{console.log(s.address().port);s.close()})')
-"$bin" serve --host 127.0.0.1 --port "$port" --openapi "$src/openapi.yaml" 2>"$work/server.log" &
+"$bin" serve --experimental --host 127.0.0.1 --port "$port" --openapi "$src/openapi.yaml" 2>"$work/server.log" &
 pid=$!
 for _ in $(seq 1 100); do
   curl -fsS "http://127.0.0.1:$port/livez" >/dev/null 2>&1 && break

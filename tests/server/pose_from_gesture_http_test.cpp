@@ -25,7 +25,7 @@ std::string first_pointer(const json& problem) {
 
 class PoseFromGestureHttp : public ::testing::Test {
  protected:
-  PoseFromGestureHttp() : server_(test_settings(), default_endpoints()) {}
+  PoseFromGestureHttp() : server_(test_settings(), default_endpoints(true)) {}
   httplib::Result post_json(const json& body) {
     auto c = server_.client();
     c.set_read_timeout(60);
@@ -41,6 +41,15 @@ class PoseFromGestureHttp : public ::testing::Test {
   TestServer server_;
   const std::string figure_ = t::shared_rig_bytes("RiggedFigure.glb");
 };
+
+TEST(PoseFromGestureOff, ByDefaultTheRouteIs404SayingItIsExperimental) {
+  TestServer server(test_settings(), default_endpoints());
+  auto c = server.client();
+  const auto doc = expect_problem(c.Post("/v1/pose-from-gesture", "{}", "application/json"), 404,
+                                  "not-found");
+  EXPECT_NE(doc.value("detail", "").find("--experimental"), std::string::npos) << doc.dump();
+  expect_alive(server);
+}
 
 TEST_F(PoseFromGestureHttp, RigWithoutASkinIs422AtTheRig) {
   json gltf = t::glb_to_gltf(figure_);
@@ -119,7 +128,7 @@ TEST_F(PoseFromGestureHttp, MultipartGroundTruthDrawingIsPosed) {
 }
 
 TEST(PoseFromGestureHttpLimits, TooManyStrokesAndTooLargeBodiesAre413) {
-  TestServer server(test_settings(), default_endpoints());
+  TestServer server(test_settings(), default_endpoints(true));
   json body = t::pose_request("x", kSquare);
   body["drawing"] = {{"strokes", json::array()}};
   for (int k = 0; k < 20001; ++k) body["drawing"]["strokes"].push_back({{0, k}, {1, k}});
@@ -129,7 +138,7 @@ TEST(PoseFromGestureHttpLimits, TooManyStrokesAndTooLargeBodiesAre413) {
   EXPECT_EQ(first_pointer(p), "/drawing/strokes");
   Settings small = test_settings();
   small.body_limit = 1024;
-  TestServer tight(small, default_endpoints());
+  TestServer tight(small, default_endpoints(true));
   auto c2 = tight.client();
   expect_problem(c2.Post("/v1/pose-from-gesture",
                          t::multipart_body(t::shared_rig_bytes("RiggedFigure.glb"), kSquare, "b"),
