@@ -13,5 +13,8 @@ void add_serve_command(CLI::App& app);
 /// `sketchlift quadrangulate IN... -o OUT`: POST /v1/quadrangulate over files
 /// (server/quadrangulate_command.cpp).
 void add_quadrangulate_command(CLI::App& app);
+/// `sketchlift build-canvas DRAWING SKELETON -o OUT`: POST /v1/build-canvas over files
+/// (server/build_canvas_command.cpp).
+void add_build_canvas_command(CLI::App& app);
 
 }  // namespace sketchlift::server

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   sketchlift::server::add_serve_command(app);
   sketchlift::server::add_quadrangulate_command(app);
   sketchlift::server::add_render_contours_command(app);
+  sketchlift::server::add_build_canvas_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
