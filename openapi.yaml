@@ -153,17 +153,34 @@ paths:
       summary: A rigged 3D character canvas from a cartoon drawing and a posed skeleton.
       description: |
         Generalized surfaces of revolution around the bones (thesis chapter 4), rigged to
-        the skeleton. `format=glb` gives a rigged glTF (skin whose joints are the skeleton,
-        inverse bind matrices, JOINTS_0/WEIGHTS_0). Routed once its solver ships; until
-        then the server answers 404 problem+json.
+        the skeleton: the drawing is segmented into per-bone outlines (near-to-far, Gestalt
+        continuity), a curve skeleton is centred in them, and rings of `ring_vertices`
+        vertices are surfaced by one constrained QP. The mesh is in the drawing frame.
+        `format=glb` gives a rigged glTF (skin whose joints are the skeleton, inverse bind
+        matrices, JOINTS_0/WEIGHTS_0), drawing frame mapped to glTF's Y-up frame. 422 names
+        the joint (`/skeleton/joints/<i>/...`: not a tree, repeated names, zero-length bones,
+        joints off the drawing) or the stroke (`/drawing/strokes/<i>`: no bone can claim it).
       parameters:
         - $ref: "#/components/parameters/format"
+        - name: diagnostics
+          in: query
+          required: false
+          description: "`svg` adds `diagnostics.svg` to the JSON response: the segmentation drawn over the drawing in bone colours, with the skeleton and curve skeleton."
+          schema: { type: string, enum: [svg] }
         - $ref: "#/components/parameters/X-Request-Id"
       requestBody:
         required: true
         content:
           application/json:
             schema: { $ref: "#/components/schemas/BuildCanvasRequest" }
+            example:
+              drawing: { strokes: [[[25, 100], [40, 85], [200, 85], [215, 100], [200, 115], [40, 115], [25, 100]]] }
+              skeleton:
+                joints:
+                  - { name: shoulder, parent: null, position: [40, 100, 50] }
+                  - { name: elbow, parent: shoulder, position: [120, 100, 50] }
+                  - { name: hand, parent: elbow, position: [200, 100, 50] }
+              options: { ring_vertices: 30, max_seconds: 30 }
       responses:
         "200":
           description: the canvas mesh, its skin and the drawing segmentation
@@ -179,7 +196,6 @@ paths:
               schema: { type: object }
         "400": { $ref: "#/components/responses/BadRequest" }
         "401": { $ref: "#/components/responses/Unauthorized" }
-        "404": { $ref: "#/components/responses/NotFound" }
         "413": { $ref: "#/components/responses/TooLarge" }
         "415": { $ref: "#/components/responses/UnsupportedMediaType" }
         "422": { $ref: "#/components/responses/Unprocessable" }
@@ -526,18 +542,21 @@ components:
               items: { $ref: "#/components/schemas/SkeletonJoint" }
         options:
           type: object
+          additionalProperties: false
           properties:
-            ring_vertices: { type: integer, minimum: 3 }
+            ring_vertices: { type: integer, minimum: 8, maximum: 240, default: 30, description: vertices per ring (thesis 4.6) }
             symmetric:
               type: array
-              description: joint pairs whose parts should get matching shapes
+              description: |
+                joint pairs whose parts should get matching shapes (thesis' global symmetry):
+                the radii of corresponding rings of the bones ending at the two joints are averaged
               items:
                 type: array
                 items: { type: string }
                 minItems: 2
                 maxItems: 2
-            max_seconds: { type: number, exclusiveMinimum: 0 }
-            seed: { type: integer }
+            max_seconds: { type: number, exclusiveMinimum: 0, description: compute deadline; the server's default and cap apply }
+            seed: { type: integer, description: accepted; the pipeline has no randomised step }
     BuildCanvasResponse:
       type: object
       required: [mesh, skin, segmentation, curve_skeleton, stats]
@@ -575,8 +594,11 @@ components:
               stroke: { type: integer, minimum: 0 }
               from: { type: number, minimum: 0, maximum: 1 }
               to: { type: number, minimum: 0, maximum: 1 }
-              bone: { type: array, items: { type: string }, minItems: 2, maxItems: 2 }
-              side: { type: string, enum: [left, right] }
+              bone: { type: array, items: { type: string }, minItems: 2, maxItems: 2, description: "[parent, child] joint names" }
+              side:
+                type: string
+                enum: [left, right, tip]
+                description: walking the bone parent -> child on the page, the walker's left or right hand; tip beyond a terminal joint
         curve_skeleton:
           type: array
           items:
@@ -591,7 +613,25 @@ components:
             vertices: { type: integer }
             faces: { type: integer }
             bones: { type: integer }
+            trajectories: { type: integer, description: rings (curve-skeleton vertices) }
+            ring_vertices: { type: integer }
+            fused_joints: { type: integer, description: joints where two parts share a quad strip }
+            segmentation_restarts: { type: integer, description: taboo-list restarts of the segmentation }
+            qp:
+              type: object
+              description: sizes and iterations of the curve-skeleton and surfacing QPs
+              additionalProperties: { type: integer }
+            stage_ms:
+              type: object
+              properties:
+                segmentation: { type: number }
+                curve_skeleton: { type: number }
+                surfacing: { type: number }
             solve_ms: { type: number }
+        diagnostics:
+          type: object
+          properties:
+            svg: { type: string, description: "with ?diagnostics=svg" }
     PoseFromGestureRequest:
       type: object
       required: [rig, drawing]

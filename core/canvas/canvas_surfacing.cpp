@@ -379,8 +379,9 @@ CanvasMesh assemble_canvas_mesh(const CurveSkeleton& curve, const CanvasConnecti
   for (const JointLink& l : cn.links)
     if (l.fused) strip(l.ring_a, l.ring_b, l.offset);
   // Dome caps: rings shrinking toward the ring's centre as cos(phi) while rising sin(phi)
-  // times the radius along the outward axis, so the cap meets the part tangentially.
-  auto cap = [&](int t, bool outward_along_normal) {
+  // times the height along the outward axis, so the cap meets the part tangentially. The
+  // height is the ring's radius, but no more than the way left to a drawn tip.
+  auto cap = [&](int t, bool outward_along_normal, double max_height) {
     const Trajectory& tr = curve.trajectories[t];
     Vec3 centre = Vec3::Zero();
     for (int k = 0; k < ring; ++k) centre += rings.vertices[t * ring + k];
@@ -389,6 +390,7 @@ CanvasMesh assemble_canvas_mesh(const CurveSkeleton& curve, const CanvasConnecti
     for (int k = 0; k < ring; ++k) radius += (rings.vertices[t * ring + k] - centre).norm();
     radius /= ring;
     const Vec3 axis = outward_along_normal ? tr.normal : Vec3(-tr.normal);
+    const double height = max_height >= 0 ? std::min(radius, max_height) : radius;
     const double axial = outward_along_normal ? 1.0 : 0.0;
     int previous = t * ring;  // first vertex of the previous ring
     bool previous_is_ring = true;
@@ -397,7 +399,7 @@ CanvasMesh assemble_canvas_mesh(const CurveSkeleton& curve, const CanvasConnecti
       const int start = static_cast<int>(out.mesh.vertices.size());
       for (int k = 0; k < ring; ++k) {
         const Vec3 v = rings.vertices[t * ring + k];
-        out.mesh.vertices.push_back(centre + std::cos(phi) * (v - centre) + radius * std::sin(phi) * axis);
+        out.mesh.vertices.push_back(centre + std::cos(phi) * (v - centre) + height * std::sin(phi) * axis);
         out.bone.push_back(tr.bone);
         out.uv.push_back(Vec2(double(k) / ring, axial));
         out.contour.push_back(false);
@@ -414,7 +416,7 @@ CanvasMesh assemble_canvas_mesh(const CurveSkeleton& curve, const CanvasConnecti
     }
     (void)previous_is_ring;
     const int tip = static_cast<int>(out.mesh.vertices.size());
-    out.mesh.vertices.push_back(centre + radius * axis);
+    out.mesh.vertices.push_back(centre + height * axis);
     out.bone.push_back(tr.bone);
     out.uv.push_back(Vec2(0.0, axial));
     out.contour.push_back(false);
@@ -428,8 +430,8 @@ CanvasMesh assemble_canvas_mesh(const CurveSkeleton& curve, const CanvasConnecti
   };
   for (int b = 0; b < skeleton.bone_count(); ++b) {
     if (curve.count[b] == 0) continue;
-    if (cn.cap_head[b]) cap(curve.first[b], false);
-    if (cn.cap_tail[b]) cap(curve.first[b] + curve.count[b] - 1, true);
+    if (cn.cap_head[b]) cap(curve.first[b], false, curve.head_tip_distance[b]);
+    if (cn.cap_tail[b]) cap(curve.first[b] + curve.count[b] - 1, true, curve.tip_distance[b]);
   }
   return out;
 }

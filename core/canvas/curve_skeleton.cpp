@@ -69,7 +69,10 @@ double distance_to_tip(const geometry::SegmentIndex2& index, const PartSegmentat
 std::vector<Trajectory> bone_trajectories(const Skeleton& s, int b, double spacing,
                                           const CurveSkeletonOptions& o,
                                           const geometry::SegmentIndex2& index,
-                                          const PartSegmentation& seg, double diagonal) {
+                                          const PartSegmentation& seg, double diagonal, double& tip,
+                                          double& head_tip) {
+  tip = -1.0;
+  head_tip = -1.0;
   const double length = s.length(b);
   const int n = std::max(1, static_cast<int>(std::lround(length / spacing)));
   const Vec3 head = s.head(b), tail = s.tail(b), d = bone_direction(s, b);
@@ -91,12 +94,24 @@ std::vector<Trajectory> bone_trajectories(const Skeleton& s, int b, double spaci
   };
   std::vector<Trajectory> out;
   const int parent = s.bones[b].parent, child = s.bones[b].child;
-  if (s.parents[parent] < 0 && s.children[parent].size() == 1)
-    for (int j = extension(head, -d); j >= 1; --j) out.push_back(make(-(j - 0.5) * spacing / length));
+  if (s.parents[parent] < 0 && s.children[parent].size() == 1) {
+    const int m = extension(head, -d);
+    for (int j = m; j >= 1; --j) out.push_back(make(-(j - 0.5) * spacing / length));
+    const double q = d.head<2>().norm();
+    if (q >= 0.2) {
+      const double dist = distance_to_tip(index, seg, head.head<2>(), -d.head<2>() / q, b, 2 * o.ray_reach * diagonal);
+      if (dist > 0) head_tip = dist / q + out.front().axial * length;
+    }
+  }
   for (int k = 0; k < n; ++k) out.push_back(make((k + 0.5) / n));
   if (s.children[child].empty()) {
     const int m = extension(tail, d);
     for (int j = 1; j <= m; ++j) out.push_back(make(1 + (j - 0.5) * spacing / length));
+    const double q = d.head<2>().norm();
+    if (q >= 0.2) {
+      const double dist = distance_to_tip(index, seg, tail.head<2>(), d.head<2>() / q, b, 2 * o.ray_reach * diagonal);
+      if (dist > 0) tip = dist / q - (out.back().axial - 1) * length;
+    }
   }
   return out;
 }
@@ -320,8 +335,11 @@ CurveSkeleton compute_curve_skeleton(const Drawing& drawing, const Skeleton& ske
   c.spacing = trajectory_spacing(skeleton, options, diagonal);
   for (int b = 0; b < skeleton.bone_count(); ++b) {
     c.first.push_back(static_cast<int>(c.trajectories.size()));
+    double tip = -1.0, head_tip = -1.0;
     std::vector<Trajectory> ts =
-        bone_trajectories(skeleton, b, c.spacing, options, index, segmentation, diagonal);
+        bone_trajectories(skeleton, b, c.spacing, options, index, segmentation, diagonal, tip, head_tip);
+    c.tip_distance.push_back(tip);
+    c.head_tip_distance.push_back(head_tip);
     c.count.push_back(static_cast<int>(ts.size()));
     c.trajectories.insert(c.trajectories.end(), ts.begin(), ts.end());
   }

@@ -55,6 +55,10 @@ struct CurveSkeleton {
   std::vector<Trajectory> trajectories;  ///< grouped by bone (bone order), along each bone
   std::vector<int> first;                ///< per bone: index of its first trajectory
   std::vector<int> count;                ///< per bone: number of trajectories
+  /// Per bone: distance along the axis from its last trajectory to where the continuation
+  /// meets the drawn tip (terminal bones), or -1.
+  std::vector<double> tip_distance;
+  std::vector<double> head_tip_distance;  ///< the same beyond the first trajectory of a root bone
   double spacing = 0.0;                  ///< drawing units
   int variables = 0, equalities = 0, inequalities = 0;
   int solver_iterations = 0;

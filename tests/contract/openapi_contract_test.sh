@@ -54,6 +54,16 @@ request POST /v1/quadrangulate 422 "${json[@]}" --data '{"curves": "nope"}'
 request POST /v1/quadrangulate 422 "${json[@]}" \
   --data '{"curves":[{"id":"a","points":[[0,0,0],[1,0,0]]}],"cycles":[["a","c9"]]}'
 request POST /v1/quadrangulate 415 -H 'Content-Type: image/png' --data 'x'
+arm='{"drawing":{"strokes":[[[25,100],[40,85],[200,85],[215,100],[200,115],[40,115],[25,100]]]},
+ "skeleton":{"joints":[{"name":"shoulder","parent":null,"position":[40,100,50]},
+ {"name":"elbow","parent":"shoulder","position":[120,100,50]},{"name":"hand","parent":"elbow","position":[200,100,50]}]},
+ "options":{"ring_vertices":12}}'
+request POST /v1/build-canvas 200 "${json[@]}" --data "$arm"
+request POST '/v1/build-canvas?diagnostics=svg' 200 "${json[@]}" --data "$arm"
+request POST '/v1/build-canvas?format=glb' 200 "${json[@]}" --data "$arm"
+request POST /v1/build-canvas 422 "${json[@]}" --data '{"drawing":{"strokes":[]},"skeleton":{"joints":[]}}'
+request POST /v1/build-canvas 400 "${json[@]}" --data '{"drawing":'
+request POST /v1/build-canvas 415 -H 'Content-Type: image/png' --data 'x'
 echo "]" >> "$cases"
 
 node "$src/tools/check-openapi-response.mjs" "$src/openapi.yaml" "$cases"

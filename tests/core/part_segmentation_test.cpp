@@ -1,0 +1,93 @@
+// tests/core/part_segmentation_test.cpp — which stroke pieces outline which bone (thesis
+// 4.3), on drawings with inter-part occlusion.
+#include "core/canvas/part_segmentation.h"
+
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "core/geometry/polyline2.h"
+#include "tests/core/canvas_fixtures.h"
+
+namespace sketchlift::canvas {
+namespace {
+
+/// The bone outlined at the point of stroke i nearest to p.
+int bone_near(const PartSegmentation& seg, const Drawing& d, int i, const Vec2& p) {
+  const std::vector<double> arc = geometry::arc_lengths(d.strokes[i], d.closed[i]);
+  return bone_at(seg, i, geometry::closest_point(d.strokes[i], arc, p, d.closed[i]).s);
+}
+
+TEST(PartSegmentation, ArmAcrossTheBodyKeepsItsOutlineAndTheTorsoKeepsItsSides) {
+  const testing::Scene scene = testing::arm_across_body();
+  const Skeleton s = make_skeleton(scene.joints);
+  const PartSegmentation seg = segment_parts(scene.drawing, s);
+  const int lower = 0, upper = 1, arm = 3;
+  // The band's edges over the torso (x 70..130) are the arm's: it is nearer the viewer.
+  for (double x : {80.0, 100.0, 120.0}) {
+    EXPECT_EQ(bone_near(seg, scene.drawing, 6, {x, 110}), arm) << x;
+    EXPECT_EQ(bone_near(seg, scene.drawing, 6, {x, 130}), arm) << x;
+  }
+  // ... and so is the hand end of the band.
+  EXPECT_EQ(bone_near(seg, scene.drawing, 6, {170, 120}), arm);
+  // The torso's sides, above and below the arm, are the torso's.
+  for (int stroke : {0, 1, 2, 3}) {
+    const Polyline2& line = scene.drawing.strokes[stroke];
+    EXPECT_EQ(bone_near(seg, scene.drawing, stroke, 0.5 * (line.front() + line.back())),
+              stroke % 2 == 0 ? upper : lower)
+        << stroke;
+  }
+  EXPECT_EQ(bone_near(seg, scene.drawing, 4, {100, 40}), upper);
+  EXPECT_EQ(bone_near(seg, scene.drawing, 5, {100, 200}), lower);
+  // Every sample is mapped, and pieces tile each stroke.
+  for (const StrokeLabels& st : seg.strokes)
+    for (int b : st.bone) EXPECT_GE(b, 0);
+  for (const ContourPiece& p : seg.pieces) EXPECT_LT(p.from, p.to);
+}
+
+TEST(PartSegmentation, LegBehindAnotherGetsOnlyItsVisibleOutline) {
+  const testing::Scene scene = testing::leg_behind_leg();
+  const Skeleton s = make_skeleton(scene.joints);
+  const PartSegmentation seg = segment_parts(scene.drawing, s);
+  const int front = 0, back = 1;
+  // The front leg's right side (x = 105) is nearer in 2D to the back leg's bone (x 109..116)
+  // than to its own (x 90..102) at the bottom, yet it outlines the front leg: depth wins.
+  for (double y : {60.0, 120.0, 180.0}) {
+    EXPECT_EQ(bone_near(seg, scene.drawing, 0, {105, y}), front) << y;
+    EXPECT_EQ(bone_near(seg, scene.drawing, 0, {75, y}), front) << y;
+    EXPECT_EQ(bone_near(seg, scene.drawing, 1, {130, y}), back) << y;
+  }
+  EXPECT_EQ(bone_near(seg, scene.drawing, 1, {120, 210}), back);
+  EXPECT_EQ(bone_near(seg, scene.drawing, 0, {90, 210}), front);
+}
+
+TEST(PartSegmentation, SidesAreSeenWalkingTheBone) {
+  const testing::Scene scene = testing::straight_arm();
+  const Skeleton s = make_skeleton(scene.joints);
+  const PartSegmentation seg = segment_parts(scene.drawing, s);
+  // Walking +x on the page (y down), the walker's left hand is -y (the top edge).
+  for (const ContourPiece& p : seg.pieces) {
+    if (p.side == Side::tip) continue;
+    const std::vector<double> arc = geometry::arc_lengths(scene.drawing.strokes[0], true);
+    const Vec2 mid = geometry::point_at(scene.drawing.strokes[0], arc, 0.5 * (p.from + p.to) * arc.back(), true);
+    EXPECT_EQ(p.side, mid.y() < 100 ? Side::left : Side::right) << mid.transpose();
+  }
+  // The hand end is the tip of the terminal bone.
+  EXPECT_EQ(bone_near(seg, scene.drawing, 0, {215, 100}), 1);
+  EXPECT_EQ(bone_near(seg, scene.drawing, 0, {60, 85}), 0);
+  EXPECT_EQ(bone_near(seg, scene.drawing, 0, {180, 115}), 1);
+}
+
+TEST(PartSegmentation, StrokeFarFromEveryBoneIsNamed) {
+  testing::Scene scene = testing::straight_arm();
+  testing::add(scene.drawing, {{40, 400}, {200, 400}}, false);
+  const Skeleton s = make_skeleton(scene.joints);
+  try {
+    segment_parts(scene.drawing, s);
+    FAIL() << "a stroke 300 units below the arm was claimed";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.where()[0].pointer, "/drawing/strokes/1");
+  }
+}
+
+}  // namespace
+}  // namespace sketchlift::canvas
