@@ -6,7 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "api/errors.h"
@@ -125,6 +130,34 @@ TEST(BuildCanvasEndpoint, SvgDrawingIsReadInTheDrawingFrame) {
   for (const json& v : r["mesh"]["vertices"]) ymin = std::min(ymin, v[1].get<double>()), ymax = std::max(ymax, v[1].get<double>());
   EXPECT_NEAR(ymin, 85.0, 1.5);
   EXPECT_NEAR(ymax, 115.0, 1.5);
+}
+
+/// Output of the Khronos glTF Validator (tools/validate-gltf.mjs) on `bytes`, or "" when
+/// node is not on PATH.
+std::string khronos_validation(const std::string& bytes) {
+  if (std::system("command -v node > /dev/null 2>&1") != 0) return "";
+  const std::string path = ::testing::TempDir() + "/sketchlift_canvas_" + std::to_string(getpid()) + ".glb";
+  std::ofstream(path, std::ios::binary) << bytes;
+  const std::string command =
+      "node " + std::string(SKETCHLIFT_SOURCE_DIR) + "/tools/validate-gltf.mjs " + path + " 2>&1";
+  std::string output;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buf[4096];
+    std::size_t n;
+    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) output.append(buf, n);
+    const int status = pclose(pipe);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) output += "\n(validator exit status != 0)";
+  }
+  std::remove(path.c_str());
+  return output;
+}
+
+TEST(BuildCanvasEndpoint, GlbPassesTheKhronosValidator) {
+  const std::string glb = call(request_json(canvas::testing::straight_arm()), OutputFormat::glb).body;
+  const std::string report = khronos_validation(glb);
+  if (report.empty()) GTEST_SKIP() << "node not on PATH";
+  EXPECT_NE(report.find("errors: 0,"), std::string::npos) << report;
+  EXPECT_EQ(report.find("exit status"), std::string::npos) << report;
 }
 
 TEST(BuildCanvasEndpoint, GlbPosesLikeForwardKinematicsAndSkinning) {
