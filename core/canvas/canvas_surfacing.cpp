@@ -393,7 +393,6 @@ CanvasMesh assemble_canvas_mesh(const CurveSkeleton& curve, const CanvasConnecti
     const double height = max_height >= 0 ? std::min(radius, max_height) : radius;
     const double axial = outward_along_normal ? 1.0 : 0.0;
     int previous = t * ring;  // first vertex of the previous ring
-    bool previous_is_ring = true;
     for (int j = 1; j <= o.cap_rings; ++j) {
       const double phi = 0.5 * kPi * j / (o.cap_rings + 1);
       const int start = static_cast<int>(out.mesh.vertices.size());
@@ -412,9 +411,7 @@ CanvasMesh assemble_canvas_mesh(const CurveSkeleton& curve, const CanvasConnecti
           faces.push_back({previous + k1, previous + k, start + k, start + k1});
       }
       previous = start;
-      previous_is_ring = false;
     }
-    (void)previous_is_ring;
     const int tip = static_cast<int>(out.mesh.vertices.size());
     out.mesh.vertices.push_back(centre + height * axis);
     out.bone.push_back(tr.bone);

@@ -277,8 +277,9 @@ void solve_curve_skeleton(CurveSkeleton& c, const Skeleton& s,
 }
 
 /// r_t = mean distance from the origin to its contour points; trajectories without any
-/// take the nearest known radii along their bone (linear between two), bones without any
-/// half the median radius of the character.
+/// take the radii on either side along their bone (linear between two, the one alone at an
+/// end; radii filled earlier along the bone count), bones without any half the median
+/// radius of the character.
 void assign_radii(CurveSkeleton& c, const Skeleton& s) {
   std::vector<double> known;
   for (Trajectory& t : c.trajectories) {
@@ -312,8 +313,6 @@ void assign_radii(CurveSkeleton& c, const Skeleton& s) {
         t.radius = fallback > 0 ? fallback : 0.05 * s.length(b);
       }
     }
-    // Interpolated radii must not be written back as known before the loop finishes for
-    // the bone; radii assigned above are final.
   }
 }
 
