@@ -15,5 +15,8 @@ void add_serve_command(CLI::App& app);
 void add_quadrangulate_command(CLI::App& app);
 /// `sketchlift pose RIG DRAWING -o OUT`: POST /v1/pose-from-gesture over files (server/pose_command.cpp).
 void add_pose_command(CLI::App& app);
+/// `sketchlift build-canvas DRAWING SKELETON -o OUT`: POST /v1/build-canvas over files
+/// (server/build_canvas_command.cpp).
+void add_build_canvas_command(CLI::App& app);
 
 }  // namespace sketchlift::server

@@ -1,4 +1,5 @@
 // The one place that says which api/ function answers which POST route.
+#include "api/build_canvas_endpoint.h"
 #include "api/pose_from_gesture_endpoint.h"
 #include "api/quadrangulate_endpoint.h"
 #include "server/endpoint.h"
@@ -21,6 +22,7 @@ Endpoint experimental_off(std::string route, std::string why) {
 EndpointTable default_endpoints(bool experimental) {
   EndpointTable table;
   table["/v1/quadrangulate"] = api::quadrangulate_endpoint;
+  table["/v1/build-canvas"] = api::build_canvas_endpoint;
   table["/v1/pose-from-gesture"] =
       experimental ? Endpoint(api::pose_from_gesture_endpoint)
                    : experimental_off("/v1/pose-from-gesture",

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   sketchlift::server::add_quadrangulate_command(app);
   sketchlift::server::add_render_contours_command(app);
   sketchlift::server::add_pose_command(app);
+  sketchlift::server::add_build_canvas_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

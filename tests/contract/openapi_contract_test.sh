@@ -56,7 +56,7 @@ request POST /v1/quadrangulate 422 "${json[@]}" \
 request POST /v1/quadrangulate 415 -H 'Content-Type: image/png' --data 'x'
 
 # pose-from-gesture: a ground-truth drawing of a shared rig, as multipart and as JSON.
-rig="$src/../shared/data/rigs/RiggedFigure.glb"
+rig="$src/tests/data/rigs/RiggedFigure.glb"
 "$bin" render-contours "$rig" --view 90,5,0 --height 600 -o "$work/figure.svg" 2>/dev/null
 node -e 'const fs=require("fs");fs.writeFileSync(process.argv[3],JSON.stringify({rig:{glb_base64:fs.readFileSync(process.argv[1]).toString("base64")},drawing:{svg:fs.readFileSync(process.argv[2],"utf8")},options:{candidates:2}}))' \
   "$rig" "$work/figure.svg" "$work/pose.json"
@@ -66,6 +66,16 @@ request POST '/v1/pose-from-gesture?format=glb' 200 -F "rig=@$rig" -F "drawing=@
 request POST /v1/pose-from-gesture 422 "${json[@]}" --data '{"rig":{"glb_base64":""},"drawing":{"svg":"<svg/>"},"extra":1}'
 request POST /v1/pose-from-gesture 400 "${json[@]}" --data '{"rig": '
 request POST /v1/pose-from-gesture 415 -H 'Content-Type: image/png' --data 'x'
+arm='{"drawing":{"strokes":[[[25,100],[40,85],[200,85],[215,100],[200,115],[40,115],[25,100]]]},
+ "skeleton":{"joints":[{"name":"shoulder","parent":null,"position":[40,100,50]},
+ {"name":"elbow","parent":"shoulder","position":[120,100,50]},{"name":"hand","parent":"elbow","position":[200,100,50]}]},
+ "options":{"ring_vertices":12}}'
+request POST /v1/build-canvas 200 "${json[@]}" --data "$arm"
+request POST '/v1/build-canvas?diagnostics=svg' 200 "${json[@]}" --data "$arm"
+request POST '/v1/build-canvas?format=glb' 200 "${json[@]}" --data "$arm"
+request POST /v1/build-canvas 422 "${json[@]}" --data '{"drawing":{"strokes":[]},"skeleton":{"joints":[]}}'
+request POST /v1/build-canvas 400 "${json[@]}" --data '{"drawing":'
+request POST /v1/build-canvas 415 -H 'Content-Type: image/png' --data 'x'
 echo "]" >> "$cases"
 
 node "$src/tools/check-openapi-response.mjs" "$src/openapi.yaml" "$cases"
