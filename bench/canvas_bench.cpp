@@ -1,5 +1,5 @@
 // The build-canvas ground-truth suite (thesis 4.5.2): every humanoid rig of
-// ../shared/data/rigs in every library pose (core/rig/pose_library.h), drawn from the front
+// tests/data/rigs in every library pose (core/rig/pose_library.h), drawn from the front
 // with contour::draw_character (through its SVG, as `sketchlift render-contours` writes
 // it); the canvas built from that drawing and the projected skeleton is compared with the
 // posed, skinned true mesh: silhouette IoU in the input view and after 30, 60 and 90 degree

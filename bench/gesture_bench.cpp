@@ -1,4 +1,4 @@
-// The pose-from-gesture ground-truth suite (thesis 5.8): every rig of ../shared/data/rigs
+// The pose-from-gesture ground-truth suite (thesis 5.8): every rig of tests/data/rigs
 // posed (humanoids: core/rig/pose_library; the quadruped: a walking stance built from its
 // mirror-symmetric legs), drawn by contour::draw_character as an SVG, read back like a
 // request, posed by gesture::pose_from_gesture. Per case, as fractions of the character's

@@ -1,5 +1,5 @@
 // bench/network_coverage_bench.cpp — whole networks as users send them (issue 11): every
-// shared network of ../shared/data/networks posted as OBJ with no cycles, end to end through
+// shared network of tests/data/networks posted as OBJ with no cycles, end to end through
 // the api parser and quad::quadrangulate. Counters per network:
 //   coverage     share of the input curve points within 0.5 % of the bbox diagonal of the mesh
 //   t_junctions  stats.t_junctions of the response (core/mesh/mesh_checks.h)
