@@ -215,6 +215,10 @@ paths:
         `format=obj` is refused (422). Bad rigs (no skin, skin joints that are not one tree,
         a file or URL reference) and drawings (no strokes, far off the rig's scale at the
         given `camera.scale`) are 422 naming the field.
+
+        **Experimental.** On the ground-truth suite its poses are still farther from the
+        drawn pose than the bind pose is. A server started without `--experimental` answers
+        this route with 404 problem+json saying so.
       parameters:
         - $ref: "#/components/parameters/format"
         - name: diagnostics
