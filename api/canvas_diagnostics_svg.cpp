@@ -5,34 +5,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "api/svg_text.h"
+
 namespace sketchlift::api {
 namespace {
 
-std::string num(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", std::abs(x) < 0.005 ? 0.0 : x);
-  return b;
-}
-
-/// Well-separated hues: golden-angle steps around the colour wheel.
-std::string bone_colour(int bone) {
-  const double h = std::fmod(bone * 137.508, 360.0);
-  char b[32];
-  std::snprintf(b, sizeof b, "hsl(%.0f,75%%,45%%)", h);
-  return b;
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
+using svg::num;
+using svg::escape;
+std::string bone_colour(int bone) { return svg::hue_colour(bone); }
 
 }  // namespace
 
@@ -53,7 +33,7 @@ std::string canvas_diagnostics_svg(const Drawing& drawing, const canvas::Skeleto
       if (k < n && st.bone[k] == st.bone[start] && st.side[k] == st.side[start]) continue;
       const int bone = st.bone[start];
       out += "<polyline class=\"piece\" data-stroke=\"" + std::to_string(i) + "\" data-bone=\"" +
-             xml_escape(s.names[s.bones[bone].parent] + ">" + s.names[s.bones[bone].child]) +
+             escape(s.names[s.bones[bone].parent] + ">" + s.names[s.bones[bone].child]) +
              "\" data-side=\"" + canvas::side_name(st.side[start]) + "\" stroke=\"" + bone_colour(bone) +
              "\" stroke-width=\"" + num(2 * stroke_w) + "\" points=\"";
       for (int q = std::max(0, start - 1); q < std::min(n, k + 1); ++q)
@@ -78,7 +58,7 @@ std::string canvas_diagnostics_svg(const Drawing& drawing, const canvas::Skeleto
   for (int j = 0; j < s.joint_count(); ++j)
     out += "<circle class=\"joint\" fill=\"black\" stroke=\"none\" r=\"" + num(1.5 * stroke_w) + "\" cx=\"" +
            num(s.positions[j].x()) + "\" cy=\"" + num(s.positions[j].y()) + "\"><title>" +
-           xml_escape(s.names[j]) + "</title></circle>\n";
+           escape(s.names[j]) + "</title></circle>\n";
   out += "</svg>\n";
   return out;
 }

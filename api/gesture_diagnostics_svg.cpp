@@ -3,30 +3,17 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "api/svg_text.h"
+
 namespace sketchlift::api {
 namespace {
 
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", x);
-  return buf;
-}
+using svg::num;
+using svg::escape;
 
 std::string points(const Polyline2& line) {
   std::string out;
   for (const Vec2& p : line) out += (out.empty() ? "" : " ") + num(p.x()) + "," + num(p.y());
-  return out;
-}
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
   return out;
 }
 

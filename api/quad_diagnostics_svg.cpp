@@ -11,18 +11,12 @@
 #include <utility>
 #include <vector>
 
+#include "api/svg_text.h"
+
 namespace sketchlift::api {
 namespace {
 
-/// Fixed two-decimal formatting; "-0.00" is written "0.00".
-std::string num(double x) {
-  if (!std::isfinite(x)) x = 0;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2f", x);
-  std::string s = buf;
-  if (s == "-0.00") s = "0.00";
-  return s;
-}
+using svg::num;
 
 /// Pair colours (ColorBrewer-like qualitative palette), cycled.
 constexpr std::array<const char*, 10> kPalette = {"#e41a1c", "#377eb8", "#4daf4a", "#984ea3",

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <optional>
 #include <set>
@@ -203,6 +204,23 @@ int run_batch(const BatchJob& job, const Endpoint& endpoint, std::ostream& progr
   progress << failed.size() << " of " << inputs.size() << " inputs failed:\n";
   for (const auto& f : failed) progress << "  " << f << '\n';
   return 1;
+}
+
+int report_command_failure(std::string_view command, std::exception_ptr error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const Error& e) {
+    std::cerr << command << ": " << e.kind() << ": " << e.what();
+    for (const auto& w : e.where())
+      if (!w.pointer.empty()) std::cerr << " (at " << w.pointer << ")";
+    std::cerr << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << command << ": " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << command << ": unknown failure\n";
+  }
+  return 2;
 }
 
 }  // namespace sketchlift::server

@@ -1,6 +1,7 @@
 // server/batch.h — "read inputs, run an endpoint, write outputs": the body of every file
 // subcommand (`sketchlift quadrangulate`, and later render-contours, build-canvas, ...).
 #pragma once
+#include <exception>
 #include <filesystem>
 #include <map>
 #include <ostream>
@@ -73,5 +74,10 @@ std::vector<std::filesystem::path> output_paths(const std::vector<BatchInput>& i
 /// Returns the process exit code: 0 when all succeeded (also for an empty shard), 1 when
 /// any failed, 2 when the inputs, outputs or shard could not be set up.
 int run_batch(const BatchJob& job, const Endpoint& endpoint, std::ostream& progress);
+
+/// Prints "<command>: <kind>: <message> (at <pointer>)" on stderr for a one-shot command
+/// that failed with `error`, and returns its exit code: 1 for a sketchlift::Error (bad
+/// input, no solution, deadline), 2 for anything else.
+int report_command_failure(std::string_view command, std::exception_ptr error);
 
 }  // namespace sketchlift::server

@@ -11,6 +11,7 @@
 #include "api/gltf_writer.h"
 #include "api/pose_from_gesture_endpoint.h"
 #include "core/errors.h"
+#include "server/batch.h"
 #include "server/commands.h"
 
 namespace sketchlift::server {
@@ -54,15 +55,8 @@ int run(const PoseJob& job) {
     if (!file || !(file << out.body)) throw std::runtime_error("cannot write " + job.output);
     std::cerr << "wrote " << job.output << " (" << out.content_type << ")\n";
     return 0;
-  } catch (const Error& e) {
-    std::cerr << "pose: " << e.kind() << ": " << e.what();
-    for (const auto& w : e.where())
-      if (!w.pointer.empty()) std::cerr << " (at " << w.pointer << ")";
-    std::cerr << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "pose: " << e.what() << "\n";
-    return 2;
+  } catch (...) {
+    return report_command_failure("pose", std::current_exception());
   }
 }
 

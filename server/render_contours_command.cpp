@@ -12,6 +12,7 @@
 #include "api/gltf_reader.h"
 #include "api/pose_json.h"
 #include "core/errors.h"
+#include "server/batch.h"
 
 namespace sketchlift::server {
 namespace {
@@ -63,15 +64,8 @@ int run(const RenderContoursJob& job) {
     write_file(json, r.json.dump(2) + "\n");
     std::cerr << "wrote " << svg.string() << " and " << json.string() << "\n";
     return 0;
-  } catch (const Error& e) {
-    std::cerr << "render-contours: " << e.kind() << ": " << e.what();
-    for (const auto& w : e.where())
-      if (!w.pointer.empty()) std::cerr << " (at " << w.pointer << ")";
-    std::cerr << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "render-contours: " << e.what() << "\n";
-    return 2;
+  } catch (...) {
+    return report_command_failure("render-contours", std::current_exception());
   }
 }
 
