@@ -17,20 +17,10 @@
 
 #include "core/deadline.h"
 #include "core/errors.h"
+#include "core/solve/bounds.h"
 
 namespace sketchlift::solve {
 namespace {
-
-Eigen::VectorXd to_vector(const std::vector<double>& v) {
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-}
-
-double range_violation(double value, double lo, double hi) {
-  double v = 0.0;
-  if (std::isfinite(lo)) v = std::max(v, lo - value);
-  if (std::isfinite(hi)) v = std::max(v, value - hi);
-  return v;
-}
 
 /// CBC spells "no bound" as +-COIN_DBL_MAX.
 std::vector<double> coin_bounds(const Eigen::VectorXd& v, double infinity) {

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/solve/bounds.h"
+
 namespace sketchlift::solve {
 namespace {
 
@@ -13,17 +15,6 @@ Eigen::SparseMatrix<double> from_triplets(int rows, int cols,
   m.setFromTriplets(t.begin(), t.end());
   m.makeCompressed();
   return m;
-}
-
-Eigen::VectorXd to_vector(const std::vector<double>& v) {
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-}
-
-double range_violation(double value, double lo, double hi) {
-  double v = 0.0;
-  if (std::isfinite(lo)) v = std::max(v, lo - value);
-  if (std::isfinite(hi)) v = std::max(v, value - hi);
-  return v;
 }
 
 }  // namespace

@@ -23,21 +23,6 @@ EndpointTable echo_endpoints() {
   return t;
 }
 
-/// A loopback connection to `port` that has sent `bytes`; -1 on failure.
-int open_sent(int port, const std::string& bytes) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(static_cast<uint16_t>(port));
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (fd < 0 || ::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 ||
-      ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(bytes.size())) {
-    if (fd >= 0) ::close(fd);
-    return -1;
-  }
-  return fd;
-}
-
 /// Reads what arrives within `wait`; sets `closed` when the peer closed the connection.
 std::string read_some(int fd, std::chrono::milliseconds wait, bool& closed) {
   std::string got;

@@ -33,21 +33,6 @@ httplib::Client probe_client(TestServer& server) {
   return c;
 }
 
-/// A loopback connection to `port` that has sent `bytes` (a request that never ends).
-int open_partial(int port, const std::string& bytes) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(static_cast<uint16_t>(port));
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (fd < 0 || ::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 ||
-      ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(bytes.size())) {
-    if (fd >= 0) ::close(fd);
-    return -1;
-  }
-  return fd;
-}
-
 TEST(ProbeListenerTest, ServesTheProbeRoutesAndNothingElse) {
   TestServer server(probe_settings(), echo_endpoints());
   ASSERT_GT(server.app().probe_port(), 0);
@@ -94,7 +79,7 @@ TEST(ProbeListenerTest, LivezAnswersWithin100msWhile200SlowClientsHoldTheMainPor
   TestServer server(probe_settings(), echo_endpoints());
   std::vector<int> trickling, silent;
   for (int i = 0; i < 200; ++i) {
-    const int fd = open_partial(server.port(), "GET /livez HTTP/1.1\r\nHost: x\r\n");
+    const int fd = open_sent(server.port(), "GET /livez HTTP/1.1\r\nHost: x\r\n");
     ASSERT_GE(fd, 0) << "connection " << i;
     (i % 2 ? silent : trickling).push_back(fd);
   }

@@ -91,24 +91,32 @@ inline nlohmann::json expect_problem(const httplib::Result& r, int status, const
   return doc;
 }
 
-/// Sends `bytes` as they are on a new loopback connection and returns everything the server
-/// answers until it closes the connection or stays silent for `timeout_seconds`.
-inline std::string raw_exchange(int port, const std::string& bytes, double timeout_seconds = 3.0) {
+/// A loopback connection to `port` that has sent `bytes`; -1 on failure. The caller closes it.
+inline int open_sent(int port, const std::string& bytes) {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) return {};
   sockaddr_in addr{};
   addr.sin_family = AF_INET;
   addr.sin_port = htons(static_cast<uint16_t>(port));
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (fd < 0 || ::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 ||
+      ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(bytes.size())) {
+    if (fd >= 0) ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+/// Sends `bytes` as they are on a new loopback connection and returns everything the server
+/// answers until it closes the connection or stays silent for `timeout_seconds`.
+inline std::string raw_exchange(int port, const std::string& bytes, double timeout_seconds = 3.0) {
+  const int fd = open_sent(port, bytes);
+  if (fd < 0) return {};
   timeval tv{static_cast<time_t>(timeout_seconds),
              static_cast<suseconds_t>((timeout_seconds - static_cast<time_t>(timeout_seconds)) * 1e6)};
   ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   std::string reply;
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 &&
-      ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(bytes.size())) {
-    char buf[4096];
-    for (ssize_t n; (n = ::recv(fd, buf, sizeof buf, 0)) > 0;) reply.append(buf, static_cast<std::size_t>(n));
-  }
+  char buf[4096];
+  for (ssize_t n; (n = ::recv(fd, buf, sizeof buf, 0)) > 0;) reply.append(buf, static_cast<std::size_t>(n));
   ::close(fd);
   return reply;
 }
