@@ -1,33 +1,24 @@
 // core/eval/curve_coverage.cpp — point-to-mesh distances through a CGAL AABB tree.
 #include "core/eval/curve_coverage.h"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Simple_cartesian.h>
-
 #include <Eigen/Geometry>
+
+#include "core/eval/triangle_aabb_tree.h"
 
 namespace sketchlift::eval {
 namespace {
 
-using K = CGAL::Simple_cartesian<double>;
-using Triangle = K::Triangle_3;
-using Iterator = std::vector<Triangle>::const_iterator;
-using Primitive = CGAL::AABB_triangle_primitive<K, Iterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
-
-K::Point_3 point(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+using aabb::point;
+using aabb::Tree;
+using aabb::Triangle;
 
 /// The mesh's faces as non-degenerate triangles (a quad a, b, c, d as abc and acd).
 std::vector<Triangle> triangles(const PolyMesh& mesh) {
   std::vector<Triangle> out;
   for (const std::vector<int>& f : mesh.faces) {
-    for (size_t k = 1; k + 1 < f.size(); ++k) {
-      const Triangle t(point(mesh.vertices[static_cast<size_t>(f[0])]), point(mesh.vertices[static_cast<size_t>(f[k])]),
-                       point(mesh.vertices[static_cast<size_t>(f[k + 1])]));
-      if (!t.is_degenerate()) out.push_back(t);
-    }
+    for (size_t k = 1; k + 1 < f.size(); ++k)
+      aabb::push_triangle(out, mesh.vertices[static_cast<size_t>(f[0])], mesh.vertices[static_cast<size_t>(f[k])],
+                          mesh.vertices[static_cast<size_t>(f[k + 1])]);
   }
   return out;
 }

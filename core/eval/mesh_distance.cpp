@@ -1,11 +1,6 @@
 // core/eval/mesh_distance.cpp — the CGAL translation unit of core/eval.
 #include "core/eval/mesh_distance.h"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Simple_cartesian.h>
-
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -14,17 +9,14 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/eval/triangle_aabb_tree.h"
 
 namespace sketchlift::eval {
 namespace {
 
-using K = CGAL::Simple_cartesian<double>;
-using Triangle = K::Triangle_3;
-using Iterator = std::vector<Triangle>::const_iterator;
-using Primitive = CGAL::AABB_triangle_primitive<K, Iterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
-
-K::Point_3 point(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+using aabb::point;
+using aabb::Tree;
+using aabb::Triangle;
 
 void validate(const TriangleMesh& m, const char* which) {
   if (m.triangles.empty())
@@ -44,8 +36,7 @@ void validate(const TriangleMesh& m, const char* which) {
 std::vector<Triangle> cgal_triangles(const TriangleMesh& m) {
   std::vector<Triangle> out;
   for (const auto& t : m.triangles) {
-    Triangle tri(point(m.vertices[t[0]]), point(m.vertices[t[1]]), point(m.vertices[t[2]]));
-    if (!tri.is_degenerate()) out.push_back(tri);
+    aabb::push_triangle(out, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]);
   }
   return out;
 }

@@ -21,8 +21,8 @@ struct MeshDistance {
   double diagonal = 0.0;   ///< bounding-box diagonal of `reference` (model units)
 };
 
-/// Point-to-triangle distances from samples of each surface to the other (CGAL AABB tree;
-/// the only translation unit that includes CGAL in this module). Degenerate triangles are
+/// Point-to-triangle distances from samples of each surface to the other (the CGAL AABB tree
+/// of core/eval/triangle_aabb_tree.h). Degenerate triangles are
 /// skipped. Throws InvalidInput for empty meshes, bad indices or non-finite vertices.
 MeshDistance mesh_distance(const TriangleMesh& a, const TriangleMesh& reference,
                            const MeshDistanceOptions& options = {});
