@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/union_find.h"
 
 namespace sketchlift::quad {
 namespace {
@@ -207,23 +208,6 @@ std::vector<Contact> find_contacts(const CurveNetwork& net, const std::vector<Cu
 }
 
 // ---------------------------------------------------------------------------------------
-// Union-find for clustering events into junctions.
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
-
-// ---------------------------------------------------------------------------------------
 // The graph: junction nodes and curve-piece edges.
 
 struct Edge {
@@ -324,18 +308,25 @@ double loop_width(const Polyline3& input, int samples, const Deadline& deadline)
   return across[across.size() / 2];
 }
 
-}  // namespace
+// ---------------------------------------------------------------------------------------
+// Stage 1: junctions. Curve ends and contacts become events; events within the tolerance
+// are one junction node.
 
-CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& options,
-                        const Deadline& deadline) {
-  if (network.curves.empty()) throw InvalidInput("/curves", "the network has no curves");
-  for (std::size_t c = 0; c < network.curves.size(); ++c)
-    if (network.curves[c].points.size() < 2)
-      throw InvalidInput("/curves/" + std::to_string(c) + "/points",
-                         "a curve needs at least 2 points");
-  const Scale scale = network_scale(network, options);
-  const double tol = scale.tolerance;
+struct Event {
+  int curve;
+  double s;      ///< arclength on the curve
+  Vec3 point;    ///< where the junction should be
+  bool is_end;
+};
 
+struct Junctions {
+  std::vector<Event> events;
+  std::size_t end_events = 0;    ///< events[0 .. end_events) are curve ends (2 per curve)
+  std::vector<Node> nodes;
+  std::vector<int> event_node;   ///< per event
+};
+
+std::vector<CurveInfo> curve_infos(const CurveNetwork& network, double tol) {
   std::vector<CurveInfo> info(network.curves.size());
   for (std::size_t c = 0; c < network.curves.size(); ++c) {
     const auto& p = network.curves[c].points;
@@ -345,282 +336,307 @@ CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& op
     info[c].length = info[c].arclength.back();
     info[c].closed = (p.front() - p.back()).norm() < tol && info[c].length > 4 * tol;
   }
+  return info;
+}
 
-  // Events: curve ends and contact points, each at an arclength on one curve.
-  struct Event {
-    int curve;
-    double s;
-    Vec3 point;        ///< where the junction should be
-    bool is_end;
-  };
-  std::vector<Event> events;
+/// Joins events closer than `tol` (a grid of tolerance-sized cells, each cell against its
+/// 26 neighbours).
+void unite_close_events(const std::vector<Event>& events, double tol, UnionFind& uf) {
+  std::map<std::array<long long, 3>, std::vector<int>> grid;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const Vec3& p = events[i].point;
+    grid[{static_cast<long long>(std::floor(p.x() / tol)), static_cast<long long>(std::floor(p.y() / tol)),
+          static_cast<long long>(std::floor(p.z() / tol))}]
+        .push_back(static_cast<int>(i));
+  }
+  for (const auto& [k, members] : grid)
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+          if (it == grid.end()) continue;
+          for (int i : members)
+            for (int j : it->second)
+              if (i < j && (events[i].point - events[j].point).norm() < tol) uf.unite(i, j);
+        }
+}
+
+/// Junction nodes: one per cluster of events, at the mean of its contact points (or of its
+/// curve ends when it has no contact: then the ends are the junction).
+Junctions find_junctions(const CurveNetwork& network, const std::vector<CurveInfo>& info,
+                         const Scale& scale, const Deadline& deadline) {
+  Junctions j;
   for (std::size_t c = 0; c < network.curves.size(); ++c) {
     const auto& p = network.curves[c].points;
-    events.push_back({static_cast<int>(c), 0.0, p.front(), true});
-    events.push_back({static_cast<int>(c), info[c].length, p.back(), true});
+    j.events.push_back({static_cast<int>(c), 0.0, p.front(), true});
+    j.events.push_back({static_cast<int>(c), info[c].length, p.back(), true});
   }
-  const std::size_t end_events = events.size();
+  j.end_events = j.events.size();
   const auto contacts = find_contacts(network, info, scale, deadline);
-  UnionFind uf(end_events + 2 * contacts.size());
+  UnionFind uf(j.end_events + 2 * contacts.size());
   for (const Contact& k : contacts) {
-    const int i = static_cast<int>(events.size());
-    events.push_back({k.a, k.sa, k.point, false});
-    events.push_back({k.b, k.sb, k.point, false});
+    const int i = static_cast<int>(j.events.size());
+    j.events.push_back({k.a, k.sa, k.point, false});
+    j.events.push_back({k.b, k.sb, k.point, false});
     uf.unite(i, i + 1);
   }
-  // Merge events closer than the tolerance (grid of tolerance-sized cells).
-  {
-    std::map<std::array<long long, 3>, std::vector<int>> grid;
-    for (std::size_t i = 0; i < events.size(); ++i) {
-      const Vec3& p = events[i].point;
-      grid[{static_cast<long long>(std::floor(p.x() / tol)),
-            static_cast<long long>(std::floor(p.y() / tol)),
-            static_cast<long long>(std::floor(p.z() / tol))}]
-          .push_back(static_cast<int>(i));
-    }
-    for (const auto& [k, members] : grid)
-      for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dz = -1; dz <= 1; ++dz) {
-            const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
-            if (it == grid.end()) continue;
-            for (int i : members)
-              for (int j : it->second)
-                if (i < j && (events[i].point - events[j].point).norm() < tol) uf.unite(i, j);
-          }
-  }
+  unite_close_events(j.events, scale.tolerance, uf);
   deadline.check("cycles");
 
-  // Nodes: one per cluster, at the mean of its contact points (or of its ends when it has
-  // no contact: then the ends are the junction).
+  std::map<int, std::pair<Vec3, int>> sum_contact, sum_end;
+  for (std::size_t i = 0; i < j.events.size(); ++i) {
+    const int r = uf.find(static_cast<int>(i));
+    auto& acc = j.events[i].is_end ? sum_end[r] : sum_contact[r];
+    if (acc.second == 0) acc.first = Vec3::Zero();
+    acc.first += j.events[i].point;
+    ++acc.second;
+  }
   std::map<int, int> node_of_root;
-  std::vector<Node> nodes;
-  std::vector<int> event_node(events.size());
-  {
-    std::map<int, std::pair<Vec3, int>> sum_contact, sum_end;
-    for (std::size_t i = 0; i < events.size(); ++i) {
-      const int r = uf.find(static_cast<int>(i));
-      auto& acc = events[i].is_end ? sum_end[r] : sum_contact[r];
-      if (acc.second == 0) acc.first = Vec3::Zero();
-      acc.first += events[i].point;
-      ++acc.second;
+  j.event_node.resize(j.events.size());
+  for (std::size_t i = 0; i < j.events.size(); ++i) {
+    const int r = uf.find(static_cast<int>(i));
+    auto [it, fresh] = node_of_root.emplace(r, static_cast<int>(j.nodes.size()));
+    if (fresh) {
+      const auto c = sum_contact.find(r);
+      const auto& acc = c != sum_contact.end() ? c->second : sum_end[r];
+      j.nodes.push_back({acc.first / acc.second});
     }
-    for (std::size_t i = 0; i < events.size(); ++i) {
-      const int r = uf.find(static_cast<int>(i));
-      auto [it, fresh] = node_of_root.emplace(r, static_cast<int>(nodes.size()));
-      if (fresh) {
-        const auto c = sum_contact.find(r);
-        const auto& acc = c != sum_contact.end() ? c->second : sum_end[r];
-        nodes.push_back({acc.first / acc.second});
-      }
-      event_node[i] = it->second;
-    }
+    j.event_node[i] = it->second;
   }
+  return j;
+}
 
-  // Cut every curve at its events; pieces between two events of one junction are absorbed.
+// ---------------------------------------------------------------------------------------
+// Stage 2: edges. Every curve is cut at its events; dangling chains are removed.
+
+/// The pieces of curve `c` between consecutive events (`ev` sorted along it); a piece
+/// between two events of one junction shorter than 4 tolerances is absorbed.
+std::vector<Edge> cut_curve(const CurveNetwork& network, const std::vector<CurveInfo>& info,
+                            const Junctions& j, const Scale& scale, std::size_t c,
+                            const std::vector<int>& ev) {
+  const double tol = scale.tolerance;
+  const auto& pts = network.curves[c].points;
+  const auto& arc = info[c].arclength;
+  std::vector<Edge> pieces;
+  int piece_no = 0;
+  for (std::size_t k = 0; k + 1 < ev.size(); ++k) {
+    const Event& e0 = j.events[ev[k]];
+    const Event& e1 = j.events[ev[k + 1]];
+    const int n0 = j.event_node[ev[k]], n1 = j.event_node[ev[k + 1]];
+    const double len = e1.s - e0.s;
+    if (len <= 0) continue;
+    if (n0 == n1 && len < 4 * tol) continue;  // a tiny loop inside one junction
+    Edge edge{n0, n1, {j.nodes[n0].position}, static_cast<int>(c), 0, 0};
+    const double keep_off = 0.25 * scale.spacing;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      if (arc[i] <= e0.s || arc[i] >= e1.s) continue;
+      if ((pts[i] - j.nodes[n0].position).norm() < keep_off ||
+          (pts[i] - j.nodes[n1].position).norm() < keep_off)
+        continue;
+      edge.points.push_back(pts[i]);
+    }
+    edge.points.push_back(j.nodes[n1].position);
+    if (n0 == n1 && edge.points.size() < 4) continue;  // a loop needs some body
+    edge.length = polyline_length(edge.points);
+    edge.piece = ++piece_no;
+    pieces.push_back(std::move(edge));
+  }
+  for (Edge& e : pieces) e.pieces = piece_no;
+  return pieces;
+}
+
+std::vector<Edge> cut_curves(const CurveNetwork& network, const std::vector<CurveInfo>& info,
+                             const Junctions& j, const Scale& scale) {
+  std::vector<std::vector<int>> by_curve(network.curves.size());
+  for (std::size_t i = 0; i < j.events.size(); ++i) by_curve[j.events[i].curve].push_back(static_cast<int>(i));
   std::vector<Edge> edges;
-  int snapped = 0;
-  for (std::size_t i = 0; i < end_events; ++i)
-    if ((nodes[event_node[i]].position - events[i].point).norm() > 1e-9 * scale.diagonal) ++snapped;
-  {
-    std::vector<std::vector<int>> by_curve(network.curves.size());
-    for (std::size_t i = 0; i < events.size(); ++i) by_curve[events[i].curve].push_back(static_cast<int>(i));
-    for (std::size_t c = 0; c < network.curves.size(); ++c) {
-      auto& ev = by_curve[c];
-      std::sort(ev.begin(), ev.end(), [&](int x, int y) {
-        return std::tie(events[x].s, x) < std::tie(events[y].s, y);
-      });
-      const auto& pts = network.curves[c].points;
-      const auto& arc = info[c].arclength;
-      std::vector<Edge> pieces;
-      int piece_no = 0;
-      for (std::size_t k = 0; k + 1 < ev.size(); ++k) {
-        const Event& e0 = events[ev[k]];
-        const Event& e1 = events[ev[k + 1]];
-        const int n0 = event_node[ev[k]], n1 = event_node[ev[k + 1]];
-        const double len = e1.s - e0.s;
-        if (len <= 0) continue;
-        if (n0 == n1 && len < 4 * tol) continue;  // a tiny loop inside one junction
-        Edge edge{n0, n1, {nodes[n0].position}, static_cast<int>(c), 0, 0};
-        const double keep_off = 0.25 * scale.spacing;
-        for (std::size_t i = 0; i < pts.size(); ++i) {
-          if (arc[i] <= e0.s || arc[i] >= e1.s) continue;
-          if ((pts[i] - nodes[n0].position).norm() < keep_off ||
-              (pts[i] - nodes[n1].position).norm() < keep_off)
-            continue;
-          edge.points.push_back(pts[i]);
-        }
-        edge.points.push_back(nodes[n1].position);
-        if (n0 == n1 && edge.points.size() < 4) continue;  // a loop needs some body
-        edge.length = polyline_length(edge.points);
-        edge.piece = ++piece_no;
-        pieces.push_back(std::move(edge));
-      }
-      for (Edge& e : pieces) {
-        e.pieces = piece_no;
-        edges.push_back(std::move(e));
-      }
-    }
+  for (std::size_t c = 0; c < network.curves.size(); ++c) {
+    auto& ev = by_curve[c];
+    std::sort(ev.begin(), ev.end(), [&](int x, int y) {
+      return std::tie(j.events[x].s, x) < std::tie(j.events[y].s, y);
+    });
+    for (Edge& e : cut_curve(network, info, j, scale, c, ev)) edges.push_back(std::move(e));
   }
-  deadline.check("cycles");
+  return edges;
+}
 
-  // Drop dangling chains: edges at nodes of degree 1, repeatedly.
-  std::vector<int> degree(nodes.size(), 0);
-  for (const Edge& e : edges) {
-    ++degree[e.from];
-    ++degree[e.to];
-  }
-  int dropped = 0;
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (Edge& e : edges) {
-      if (!e.alive || (degree[e.from] != 1 && degree[e.to] != 1)) continue;
-      e.alive = false;
-      --degree[e.from];
-      --degree[e.to];
-      ++dropped;
-      changed = true;
-    }
-  }
-
-  // Rotation system. Edge ends incident to each node: (edge, end 0/1).
-  std::vector<std::vector<std::pair<int, int>>> incident(nodes.size());
+/// Kills the edges of dangling chains (edges at a node of degree 1, repeatedly) with a
+/// queue of degree-1 nodes: O(edges). Returns how many died.
+int drop_dangling(std::vector<Edge>& edges, std::size_t n_nodes) {
+  std::vector<std::vector<int>> at(n_nodes);
+  std::vector<int> degree(n_nodes, 0);
   for (std::size_t i = 0; i < edges.size(); ++i) {
-    if (!edges[i].alive) continue;
-    incident[edges[i].from].push_back({static_cast<int>(i), 0});
-    incident[edges[i].to].push_back({static_cast<int>(i), 1});
+    at[edges[i].from].push_back(static_cast<int>(i));
+    at[edges[i].to].push_back(static_cast<int>(i));
+    ++degree[edges[i].from];
+    ++degree[edges[i].to];
   }
-  const double reach = 3 * tol;
-  auto tangent = [&](std::pair<int, int> end) {
+  std::vector<int> queue;
+  for (std::size_t v = 0; v < n_nodes; ++v)
+    if (degree[v] == 1) queue.push_back(static_cast<int>(v));
+  int dropped = 0;
+  while (!queue.empty()) {
+    const int v = queue.back();
+    queue.pop_back();
+    for (int i : at[v]) {
+      Edge& e = edges[i];
+      if (!e.alive) continue;
+      e.alive = false;
+      ++dropped;
+      for (int w : {e.from, e.to})
+        if (--degree[w] == 1) queue.push_back(w);
+    }
+  }
+  return dropped;
+}
+
+// ---------------------------------------------------------------------------------------
+// Stage 3: a rotation system. Each node gets a normal (oriented consistently by parallel
+// transport) and its edge ends ordered counter-clockwise about it.
+
+using End = std::pair<int, int>;  ///< (edge, 0 = its `from` end, 1 = its `to` end)
+
+struct Graph {
+  std::vector<Node> nodes;
+  std::vector<Edge> edges;
+  std::vector<std::vector<End>> incident;  ///< per node, counter-clockwise about its normal
+  double reach = 0;                        ///< arclength over which end tangents are taken
+
+  Vec3 tangent(End end) const {
     return end_tangent(edges[end.first], end.second, std::min(reach, edges[end.first].length / 3));
-  };
-  for (std::size_t v = 0; v < nodes.size(); ++v) {
-    const auto& inc = incident[v];
+  }
+  int other(End end) const { return end.second == 0 ? edges[end.first].to : edges[end.first].from; }
+};
+
+/// Node normals from the tangents of their edge ends: a smooth joint of two ends, the
+/// normal of their plane (left unset when nearly straight); a flat junction, the normal of
+/// the tangents' plane; a corner whose tangents spread in 3D (a cube corner), their cone axis.
+void estimate_normals(Graph& g) {
+  for (std::size_t v = 0; v < g.nodes.size(); ++v) {
+    const auto& inc = g.incident[v];
     if (inc.size() < 2) continue;
     if (inc.size() == 2) {
-      const Vec3 n = tangent(inc[0]).cross(tangent(inc[1]));
+      const Vec3 n = g.tangent(inc[0]).cross(g.tangent(inc[1]));
       if (n.norm() > std::sin(10 * kPi / 180)) {
-        nodes[v].normal = n.normalized();
-        nodes[v].has_normal = true;
+        g.nodes[v].normal = n.normalized();
+        g.nodes[v].has_normal = true;
       }
       continue;
     }
     Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+    Vec3 mean = Vec3::Zero();
     for (const auto& end : inc) {
-      const Vec3 t = tangent(end);
+      const Vec3 t = g.tangent(end);
       m += t * t.transpose();
+      mean += t;
     }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m);
-    // Flat junction (a T, an X on a surface): the normal of the tangents' plane. A corner
-    // whose tangents spread in 3D (a cube corner): the axis of their cone.
-    const Eigen::Vector3d lambda = eig.eigenvalues();
-    Vec3 mean = Vec3::Zero();
-    for (const auto& end : inc) mean += tangent(end);
     mean /= static_cast<double>(inc.size());
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m);
+    const Eigen::Vector3d lambda = eig.eigenvalues();
     if (lambda[0] < 0.3 * lambda[1] || mean.norm() < 0.3)
-      nodes[v].normal = eig.eigenvectors().col(0).normalized();
+      g.nodes[v].normal = eig.eigenvectors().col(0).normalized();
     else
-      nodes[v].normal = mean.normalized();
-    nodes[v].has_normal = true;
+      g.nodes[v].normal = mean.normalized();
+    g.nodes[v].has_normal = true;
   }
+}
 
-  // Orient the normals consistently: grow from one node per component along the shortest
-  // edges first, carrying the normal by parallel transport.
-  std::vector<int> component(nodes.size(), -1);
-  int components = 0;
-  for (std::size_t start = 0; start < nodes.size(); ++start) {
-    if (component[start] >= 0 || incident[start].empty()) continue;
-    // Seed: the first node of this component with a normal.
-    std::vector<int> members{static_cast<int>(start)};
-    component[start] = components;
-    for (std::size_t q = 0; q < members.size(); ++q)
-      for (const auto& [ei, end] : incident[members[q]]) {
-        const int w = end == 0 ? edges[ei].to : edges[ei].from;
-        if (component[w] < 0) {
-          component[w] = components;
-          members.push_back(w);
-        }
+/// The nodes of the connected component of `start` (sorted), marked in `component`.
+std::vector<int> component_of(const Graph& g, int start, int id, std::vector<int>& component) {
+  std::vector<int> members{start};
+  component[start] = id;
+  for (std::size_t q = 0; q < members.size(); ++q)
+    for (const End& end : g.incident[members[q]]) {
+      const int w = g.other(end);
+      if (component[w] < 0) {
+        component[w] = id;
+        members.push_back(w);
       }
-    std::sort(members.begin(), members.end());
-    int seed = -1;
+    }
+  std::sort(members.begin(), members.end());
+  return members;
+}
+
+/// Orients the normals of one component: grown from a seed along the shortest edges first,
+/// carried by parallel transport, then flipped as a whole to face outward (away from the
+/// component's centre; a flat component faces the axis its mean normal leans on most).
+void orient_component(Graph& g, const std::vector<int>& members, double diagonal) {
+  int seed = -1;
+  for (int v : members)
+    if (g.nodes[v].has_normal) {
+      seed = v;
+      break;
+    }
+  if (seed < 0) {  // a single loop of smooth joints: its vector area gives the normal
+    seed = members.front();
+    Vec3 area = Vec3::Zero();
     for (int v : members)
-      if (nodes[v].has_normal) {
-        seed = v;
-        break;
+      for (const auto& [ei, end] : g.incident[v]) {
+        if (end != 0) continue;
+        const auto& p = g.edges[ei].points;
+        for (std::size_t i = 1; i < p.size(); ++i) area += p[i - 1].cross(p[i]);
       }
-    if (seed < 0) {
-      // A single loop of smooth joints: its vector area gives the normal.
-      seed = members.front();
-      Vec3 area = Vec3::Zero();
-      for (int v : members)
-        for (const auto& [ei, end] : incident[v]) {
-          if (end != 0) continue;
-          const auto& p = edges[ei].points;
-          for (std::size_t i = 1; i < p.size(); ++i) area += p[i - 1].cross(p[i]);
-        }
-      nodes[seed].normal = area.norm() > 0 ? area.normalized() : Vec3::UnitZ();
-      nodes[seed].has_normal = true;
-    }
-    std::vector<char> done(nodes.size(), 0);
-    using Item = std::tuple<double, int, int>;  // length, edge, from-node
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    auto push_edges = [&](int v) {
-      done[v] = 1;
-      for (const auto& [ei, end] : incident[v]) queue.emplace(edges[ei].length, ei, v);
-    };
-    push_edges(seed);
-    while (!queue.empty()) {
-      const auto [len, ei, from] = queue.top();
-      queue.pop();
-      const Edge& e = edges[ei];
-      const int end = e.from == from ? 0 : 1;
-      const int to = end == 0 ? e.to : e.from;
-      if (done[to]) continue;
-      const Vec3 carried = transport(e, end, nodes[from].normal);
-      if (nodes[to].has_normal) {
-        if (carried.dot(nodes[to].normal) < 0) nodes[to].normal = -nodes[to].normal;
-      } else {
-        nodes[to].normal = carried.normalized();
-        nodes[to].has_normal = true;
-      }
-      push_edges(to);
-    }
-    // Global sign: outward (away from the component's centre); a flat component faces the
-    // axis its mean normal leans on most.
-    Vec3 centre = Vec3::Zero();
-    for (int v : members) centre += nodes[v].position;
-    centre /= static_cast<double>(members.size());
-    double outward = 0;
-    Vec3 mean = Vec3::Zero();
-    for (int v : members) {
-      outward += nodes[v].normal.dot(nodes[v].position - centre);
-      mean += nodes[v].normal;
-    }
-    bool flip = false;
-    if (std::abs(outward) > 1e-6 * scale.diagonal * static_cast<double>(members.size())) {
-      flip = outward < 0;
-    } else {
-      int axis = 0;
-      mean.cwiseAbs().maxCoeff(&axis);
-      flip = mean[axis] < 0;
-    }
-    if (flip)
-      for (int v : members) nodes[v].normal = -nodes[v].normal;
-    ++components;
+    g.nodes[seed].normal = area.norm() > 0 ? area.normalized() : Vec3::UnitZ();
+    g.nodes[seed].has_normal = true;
   }
+  std::vector<char> done(g.nodes.size(), 0);
+  using Item = std::tuple<double, int, int>;  // length, edge, from-node
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  auto push_edges = [&](int v) {
+    done[v] = 1;
+    for (const auto& [ei, end] : g.incident[v]) queue.emplace(g.edges[ei].length, ei, v);
+  };
+  push_edges(seed);
+  while (!queue.empty()) {
+    const auto [len, ei, from] = queue.top();
+    queue.pop();
+    const Edge& e = g.edges[ei];
+    const int end = e.from == from ? 0 : 1;
+    const int to = end == 0 ? e.to : e.from;
+    if (done[to]) continue;
+    const Vec3 carried = transport(e, end, g.nodes[from].normal);
+    Node& n = g.nodes[to];
+    if (n.has_normal) {
+      if (carried.dot(n.normal) < 0) n.normal = -n.normal;
+    } else {
+      n.normal = carried.normalized();
+      n.has_normal = true;
+    }
+    push_edges(to);
+  }
+  Vec3 centre = Vec3::Zero(), mean = Vec3::Zero();
+  for (int v : members) centre += g.nodes[v].position;
+  centre /= static_cast<double>(members.size());
+  double outward = 0;
+  for (int v : members) {
+    outward += g.nodes[v].normal.dot(g.nodes[v].position - centre);
+    mean += g.nodes[v].normal;
+  }
+  bool flip = false;
+  if (std::abs(outward) > 1e-6 * diagonal * static_cast<double>(members.size())) {
+    flip = outward < 0;
+  } else {
+    int axis = 0;
+    mean.cwiseAbs().maxCoeff(&axis);
+    flip = mean[axis] < 0;
+  }
+  if (flip)
+    for (int v : members) g.nodes[v].normal = -g.nodes[v].normal;
+}
 
-  // Order edge ends counter-clockwise about each node's normal.
-  for (std::size_t v = 0; v < nodes.size(); ++v) {
-    auto& inc = incident[v];
+/// Sorts every node's edge ends counter-clockwise about its normal.
+void sort_rotation(Graph& g) {
+  for (std::size_t v = 0; v < g.nodes.size(); ++v) {
+    auto& inc = g.incident[v];
     if (inc.size() < 2) continue;
-    const Vec3 n = nodes[v].normal;
+    const Vec3 n = g.nodes[v].normal;
     Vec3 e1 = n.unitOrthogonal();
-    const Vec3 t0 = tangent(inc[0]) - n * n.dot(tangent(inc[0]));
+    const Vec3 t0 = g.tangent(inc[0]) - n * n.dot(g.tangent(inc[0]));
     if (t0.norm() > 1e-9) e1 = t0.normalized();
     const Vec3 e2 = n.cross(e1);
-    std::vector<std::pair<double, std::pair<int, int>>> keyed;
+    std::vector<std::pair<double, End>> keyed;
     for (const auto& end : inc) {
-      const Vec3 t = tangent(end);
+      const Vec3 t = g.tangent(end);
       double a = std::atan2(t.dot(e2), t.dot(e1));
       if (a < 0) a += 2 * kPi;
       keyed.push_back({a, end});
@@ -628,143 +644,281 @@ CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& op
     std::sort(keyed.begin(), keyed.end());
     for (std::size_t i = 0; i < inc.size(); ++i) inc[i] = keyed[i].second;
   }
-  std::map<std::pair<int, int>, std::pair<int, int>> slot;  // end -> (node, position)
-  for (std::size_t v = 0; v < nodes.size(); ++v)
-    for (std::size_t i = 0; i < incident[v].size(); ++i)
-      slot[incident[v][i]] = {static_cast<int>(v), static_cast<int>(i)};
+}
 
-  // Trace faces: arrive at a node through one end, leave through the end just clockwise of
-  // it, so that each face keeps its interior on the left (counter-clockwise from outside).
-  struct Face {
-    std::vector<std::pair<int, bool>> steps;  // edge, reversed
-    std::vector<int> corners;
-  };
-  std::vector<Face> faces;
-  std::set<std::pair<int, int>> used;  // (edge, direction) half-edges
-  for (std::size_t ei = 0; ei < edges.size(); ++ei) {
-    if (!edges[ei].alive) continue;
-    for (int dir = 0; dir < 2; ++dir) {
-      if (used.count({static_cast<int>(ei), dir})) continue;
-      Face face;
-      int e = static_cast<int>(ei), d = dir;
-      bool ok = true;
-      while (!used.count({e, d})) {
-        deadline.check("cycles");
-        used.insert({e, d});
-        face.steps.push_back({e, d == 1});
-        const std::pair<int, int> arrive{e, d == 0 ? 1 : 0};
-        const auto [v, pos] = slot.at(arrive);
-        face.corners.push_back(v);
-        const auto& inc = incident[v];
-        const int k = static_cast<int>(inc.size());
-        const auto leave = inc[(pos - 1 + k) % k];
-        e = leave.first;
-        d = leave.second == 0 ? 0 : 1;
-        if (face.steps.size() > 4 * edges.size()) {
-          ok = false;
-          break;
-        }
-      }
-      if (ok && e == face.steps.front().first && d == (face.steps.front().second ? 1 : 0))
-        faces.push_back(std::move(face));
-    }
+Graph rotation_system(const Junctions& j, std::vector<Edge> edges, const Scale& scale) {
+  Graph g{j.nodes, std::move(edges), {}, 3 * scale.tolerance};
+  g.incident.resize(g.nodes.size());
+  for (std::size_t i = 0; i < g.edges.size(); ++i) {
+    if (!g.edges[i].alive) continue;
+    g.incident[g.edges[i].from].push_back({static_cast<int>(i), 0});
+    g.incident[g.edges[i].to].push_back({static_cast<int>(i), 1});
+  }
+  estimate_normals(g);
+  std::vector<int> component(g.nodes.size(), -1);
+  int components = 0;
+  for (std::size_t start = 0; start < g.nodes.size(); ++start) {
+    if (component[start] >= 0 || g.incident[start].empty()) continue;
+    orient_component(g, component_of(g, static_cast<int>(start), components++, component), scale.diagonal);
+  }
+  sort_rotation(g);
+  return g;
+}
+
+// ---------------------------------------------------------------------------------------
+// Stage 4: faces of the rotation system. Half-edge h = 2 * edge + d walks the edge from its
+// `from` node (d = 0) or from its `to` node (d = 1).
+
+struct Face {
+  std::vector<int> half_edges;
+  std::vector<int> corners;  ///< node where half_edges[i] arrives
+};
+
+/// Traces the face left of every half-edge: arrive at a node through one end, leave
+/// through the end just clockwise of it (the interior stays on the left, counter-clockwise
+/// seen from the normal's side).
+class FaceTracer {
+ public:
+  explicit FaceTracer(const Graph& g) : g_(g), slot_(2 * g.edges.size(), -1) {
+    for (std::size_t v = 0; v < g.nodes.size(); ++v) refresh(static_cast<int>(v));
+  }
+  /// Re-reads the order of node v's ends after it changed.
+  void refresh(int v) {
+    const auto& inc = g_.incident[v];
+    for (std::size_t i = 0; i < inc.size(); ++i) slot_[2 * inc[i].first + inc[i].second] = static_cast<int>(i);
+  }
+  Face trace(int h0) const {
+    Face f;
+    int h = h0;
+    do {
+      const int e = h / 2, d = h % 2;
+      f.half_edges.push_back(h);
+      const int arrive = d == 0 ? 1 : 0;
+      const int v = arrive == 1 ? g_.edges[e].to : g_.edges[e].from;
+      f.corners.push_back(v);
+      const auto& inc = g_.incident[v];
+      const int k = static_cast<int>(inc.size());
+      const End leave = inc[(slot_[2 * e + arrive] - 1 + k) % k];
+      h = 2 * leave.first + leave.second;
+    } while (h != h0);
+    return f;
   }
 
-  // Keep the simple faces that turn left in total (discrete Gauss-Bonnet: the turning of a face's
-  // boundary about the surface normal is 2*pi minus the curvature it encloses, so positive for
-  // any face that is not a sphere's worth of curvature; the outer face of an open sheet turns
-  // right), each set of edges once (a lone loop is traced on both sides).
-  auto segment_dir = [&](int e, bool rev, bool at_start) {
-    const auto& p = edges[e].points;
-    const std::size_t m = p.size();
-    Vec3 d;
-    if (!rev) d = at_start ? p[1] - p[0] : p[m - 1] - p[m - 2];
-    else d = at_start ? p[m - 2] - p[m - 1] : p[0] - p[1];
-    return d.normalized();
-  };
-  std::vector<Cycle> cycles;
-  std::set<std::vector<int>> seen_edge_sets;
-  int thin = 0;
-  for (const Face& f : faces) {
+ private:
+  const Graph& g_;
+  std::vector<int> slot_;  ///< per edge end (2 * edge + end): its position at its node
+};
+
+/// Judges traced faces. A face is kept when it is simple (no edge walked twice, no node
+/// passed twice: a patch boundary bounds a disc), turns left in total about the node
+/// normals (discrete Gauss-Bonnet: the boundary of a face turns by 2 pi minus the
+/// curvature it encloses; the outer face of an open sheet turns right) and is at least
+/// `min_width` tolerances wide (two strokes sketched along each other bound slivers).
+class FaceJudge {
+ public:
+  FaceJudge(const Graph& g, double min_width, const Deadline& deadline)
+      : g_(g), min_width_(min_width), deadline_(deadline), sign_(g.nodes.size(), 1) {
+    along_.resize(2 * g.edges.size(), 0);
+    first_dir_.resize(2 * g.edges.size(), Vec3::Zero());
+    last_dir_.resize(2 * g.edges.size(), Vec3::Zero());
+    for (std::size_t e = 0; e < g.edges.size(); ++e)
+      if (g.edges[e].alive)
+        for (int d = 0; d < 2; ++d) measure(static_cast<int>(e), d);
+  }
+  /// Node v's normal is taken as sign * the node's normal (+1 or -1).
+  int& sign(int v) { return sign_[v]; }
+
+  /// "" when the face is kept, else why not (a LeftOutFace reason).
+  std::string verdict(const Face& f) {
+    if (!simple(f)) return "not simple";
+    if (turning(f) <= 0) return "turns right";
+    if (thin(f)) return "thinner than min_width";
+    return "";
+  }
+  /// Total length of the face's edges when kept, else 0.
+  double score(const Face& f) {
+    if (!verdict(f).empty()) return 0;
+    double s = 0;
+    for (int h : f.half_edges) s += g_.edges[h / 2].length;
+    return s;
+  }
+
+ private:
+  /// Turning along half-edge h about the normal of its start node, carried along it by
+  /// parallel transport; the unit directions it leaves and arrives with.
+  void measure(int e, int d) {
+    const Edge& edge = g_.edges[e];
+    Vec3 n = g_.nodes[d == 0 ? edge.from : edge.to].normal;
+    const auto& p = edge.points;
+    const int m = static_cast<int>(p.size());
+    Vec3 prev = Vec3::Zero();
     double turning = 0;
-    for (std::size_t i = 0; i < f.steps.size(); ++i) {
-      const auto [e, rev] = f.steps[i];
-      const Edge& edge = edges[e];
-      const int start_end = rev ? 1 : 0;
-      // Along the edge: signed turning about the transported normal.
-      Vec3 n = nodes[start_end == 0 ? edge.from : edge.to].normal;
-      const auto& p = edge.points;
-      const int m = static_cast<int>(p.size());
-      Vec3 prev = Vec3::Zero();
-      for (int k = 1; k < m; ++k) {
-        const Vec3 d = rev ? p[m - 1 - k] - p[m - k] : p[k] - p[k - 1];
-        if (d.norm() <= 0) continue;
-        const Vec3 t = d.normalized();
-        if (prev.norm() > 0) {
-          turning += std::atan2(prev.cross(t).dot(n), prev.dot(t));
-          n = Eigen::Quaterniond::FromTwoVectors(prev, t) * n;
-        }
-        prev = t;
+    for (int k = 1; k < m; ++k) {
+      const Vec3 dv = d == 1 ? p[m - 1 - k] - p[m - k] : p[k] - p[k - 1];
+      if (dv.norm() <= 0) continue;
+      const Vec3 t = dv.normalized();
+      if (prev.norm() > 0) {
+        turning += std::atan2(prev.cross(t).dot(n), prev.dot(t));
+        n = Eigen::Quaterniond::FromTwoVectors(prev, t) * n;
+      } else {
+        first_dir_[2 * e + d] = t;
       }
-      // At the corner where this step arrives.
+      prev = t;
+    }
+    last_dir_[2 * e + d] = prev;
+    along_[2 * e + d] = turning;
+  }
+  bool simple(const Face& f) const {
+    std::set<int> edges_seen, corners_seen;
+    for (int h : f.half_edges)
+      if (!edges_seen.insert(h / 2).second) return false;
+    for (int v : f.corners)
+      if (!corners_seen.insert(v).second) return false;
+    return true;
+  }
+  double turning(const Face& f) const {
+    double turning = 0;
+    const std::size_t n = f.half_edges.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const int h = f.half_edges[i];
+      const Edge& e = g_.edges[h / 2];
+      turning += sign_[h % 2 == 0 ? e.from : e.to] * along_[h];
       const int v = f.corners[i];
-      const auto [e2, rev2] = f.steps[(i + 1) % f.steps.size()];
-      const Vec3 nv = nodes[v].normal;
-      const Vec3 in = segment_dir(e, rev, false);
-      const Vec3 out = segment_dir(e2, rev2, true);
+      const Vec3 nv = sign_[v] * g_.nodes[v].normal;
+      const Vec3 in = last_dir_[h], out = first_dir_[f.half_edges[(i + 1) % n]];
       // Interior angle: counter-clockwise from the leaving to the arriving direction.
       double interior = std::atan2(out.cross(-in).dot(nv), out.dot(-in));
       if (interior < 0) interior += 2 * kPi;
       turning += kPi - interior;
     }
-    if (turning <= 0) continue;
-    // A patch boundary is a simple loop: a face that walks a curve twice (a bridge between
-    // two parts) or passes a junction twice (a figure eight) bounds no disk.
-    std::set<int> edges_seen, corners_seen;
-    bool simple = true;
-    for (const auto& step : f.steps) simple &= edges_seen.insert(step.first).second;
-    for (int v : f.corners) simple &= corners_seen.insert(v).second;
-    if (!simple) continue;
-    std::vector<int> key;
-    for (const auto& step : f.steps) key.push_back(step.first);
-    std::sort(key.begin(), key.end());
-    if (!seen_edge_sets.insert(key).second) continue;
-    // A face narrower than the snapping distance is two strokes drawn along each other (an
-    // over-traced edge), joined at a few contacts: a sliver, not a surface to mesh.
-    if (options.min_width > 0) {
-      Polyline3 loop;
-      for (const auto& [e, rev] : f.steps) {
-        const auto& p = edges[e].points;
-        for (std::size_t k = 0; k + 1 < p.size(); ++k) loop.push_back(rev ? p[p.size() - 1 - k] : p[k]);
-      }
-      if (loop_width(loop, 256, deadline) < options.min_width * tol) {
-        ++thin;
-        continue;
-      }
-    }
-    Cycle cycle;
-    for (const auto& [e, rev] : f.steps) cycle.push_back({e, rev});
-    cycles.push_back(std::move(cycle));
+    return turning;
   }
-  if (cycles.empty())
-    throw InvalidInput("/curves",
-                       "the curves form no closed cycle (ends closer than " +
-                           std::to_string(tol) + " were joined; " + std::to_string(dropped) +
-                           " dangling curve" + (dropped == 1 ? "" : "s") + " dropped, " +
-                           std::to_string(thin) + " sliver face" + (thin == 1 ? "" : "s") +
-                           " narrower than that left out)");
+  bool thin(const Face& f) {
+    if (min_width_ <= 0) return false;
+    std::vector<int> key = f.half_edges;
+    std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
+    const auto it = thin_.find(key);
+    if (it != thin_.end()) return it->second;
+    Polyline3 loop;
+    for (int h : f.half_edges) {
+      const auto& p = g_.edges[h / 2].points;
+      for (std::size_t k = 0; k + 1 < p.size(); ++k) loop.push_back(h % 2 ? p[p.size() - 1 - k] : p[k]);
+    }
+    return thin_[key] = loop_width(loop, 256, deadline_) < min_width_;
+  }
 
-  // The output network: live edges, named after their source curve.
+  const Graph& g_;
+  double min_width_;  ///< in model units
+  const Deadline& deadline_;
+  std::vector<int> sign_;
+  std::vector<double> along_;
+  std::vector<Vec3> first_dir_, last_dir_;
+  std::map<std::vector<int>, bool> thin_;
+};
+
+/// Every face of the rotation system, each half-edge in exactly one.
+std::vector<Face> trace_faces(const Graph& g, const FaceTracer& tracer, const Deadline& deadline) {
+  std::vector<char> used(2 * g.edges.size(), 0);
+  std::vector<Face> faces;
+  for (std::size_t h = 0; h < used.size(); ++h) {
+    if (used[h] || !g.edges[h / 2].alive) continue;
+    deadline.check("cycles");
+    Face f = tracer.trace(static_cast<int>(h));
+    for (int x : f.half_edges) used[x] = 1;
+    faces.push_back(std::move(f));
+  }
+  return faces;
+}
+
+// ---------------------------------------------------------------------------------------
+// Stage 5: the rotation system that surfaces most. The normals estimated at junctions
+// where surfaces meet at a crease (a skirt under a disc, a hull under a deck) are
+// bisectors, and transport can orient them the wrong way; a wrong node turns every face
+// through it into one that is not simple. Local search: per node, try the other cyclic
+// orders of its ends (all of them up to degree 5, else the reversed one) with either
+// normal sign, and keep a change when the kept faces through that node grow in total
+// edge length. Every half-edge stays in one face, so no curve bounds more than two faces.
+
+struct NodeState {
+  std::vector<End> order;
+  int sign;
+};
+
+std::vector<NodeState> candidate_states(const Graph& g, int v, int sign) {
+  std::vector<End> inc = g.incident[v];
+  std::vector<std::vector<End>> orders;
+  if (inc.size() >= 3 && inc.size() <= 5) {
+    std::sort(inc.begin() + 1, inc.end());
+    do orders.push_back(inc);
+    while (std::next_permutation(inc.begin() + 1, inc.end()));
+  } else {
+    orders.push_back(inc);
+    if (inc.size() >= 3) orders.push_back({inc.rbegin(), inc.rend()});
+  }
+  std::vector<NodeState> out;
+  for (const auto& o : orders)
+    for (int s : {sign, -sign}) out.push_back({o, s});
+  return out;
+}
+
+/// Total kept length of the faces through node v (each traced once).
+double score_at(const Graph& g, int v, const FaceTracer& tracer, FaceJudge& judge) {
+  std::set<int> seen;
+  double total = 0;
+  for (const End& end : g.incident[v]) {
+    const int h = 2 * end.first + end.second;  // leaves v
+    if (seen.count(h)) continue;
+    const Face f = tracer.trace(h);
+    for (int x : f.half_edges) seen.insert(x);
+    total += judge.score(f);
+  }
+  return total;
+}
+
+void improve_rotation(Graph& g, FaceTracer& tracer, FaceJudge& judge, const Deadline& deadline) {
+  double total_length = 0;
+  for (const Edge& e : g.edges) total_length += e.length;
+  const double eps = 1e-9 * total_length;
+  for (int pass = 0; pass < 4; ++pass) {
+    bool improved = false;
+    for (std::size_t vi = 0; vi < g.nodes.size(); ++vi) {
+      const int v = static_cast<int>(vi);
+      if (g.incident[v].size() < 2) continue;
+      deadline.check("cycles");
+      double best = score_at(g, v, tracer, judge);
+      NodeState kept{g.incident[v], judge.sign(v)};
+      for (const NodeState& s : candidate_states(g, v, judge.sign(v))) {
+        g.incident[v] = s.order;
+        judge.sign(v) = s.sign;
+        tracer.refresh(v);
+        const double score = score_at(g, v, tracer, judge);
+        if (score > best + eps) {
+          best = score;
+          kept = s;
+          improved = true;
+        }
+      }
+      g.incident[v] = kept.order;
+      judge.sign(v) = kept.sign;
+      tracer.refresh(v);
+    }
+    if (!improved) break;
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Stage 6: the output network.
+
+/// The live edges as curves named after their source curve, the kept faces as cycles.
+CycleSearch assemble(const CurveNetwork& network, const Graph& g, const std::vector<Face>& faces,
+                     const std::vector<std::string>& verdicts) {
   CycleSearch out;
-  out.snapped_endpoints = snapped;
-  out.dropped_dangling = dropped;
-  out.dropped_thin = thin;
-  std::vector<int> new_index(edges.size(), -1);
+  std::vector<int> new_index(g.edges.size(), -1);
   std::set<std::string> taken;
   for (const Curve& c : network.curves) taken.insert(c.id);
-  for (std::size_t i = 0; i < edges.size(); ++i) {
-    if (!edges[i].alive) continue;
-    const Edge& e = edges[i];
+  for (std::size_t i = 0; i < g.edges.size(); ++i) {
+    if (!g.edges[i].alive) continue;
+    const Edge& e = g.edges[i];
     std::string id = network.curves[e.source].id;
     if (e.pieces > 1) {
       id += "." + std::to_string(e.piece);
@@ -774,10 +928,70 @@ CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& op
     new_index[i] = static_cast<int>(out.network.curves.size());
     out.network.curves.push_back({id, e.points});
   }
-  for (Cycle& c : cycles) {
-    for (CurveRef& r : c) r.curve = new_index[r.curve];
-    out.network.cycles.push_back(std::move(c));
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    Cycle cycle;
+    for (int h : faces[f].half_edges) cycle.push_back({new_index[h / 2], h % 2 == 1});
+    if (verdicts[f].empty()) {
+      out.network.cycles.push_back(std::move(cycle));
+    } else {
+      if (verdicts[f] == "thinner than min_width") ++out.dropped_thin;
+      out.left_out.push_back({std::move(cycle), verdicts[f]});
+    }
   }
+  return out;
+}
+
+void check_curves(const CurveNetwork& network) {
+  if (network.curves.empty()) throw InvalidInput("/curves", "the network has no curves");
+  for (std::size_t c = 0; c < network.curves.size(); ++c)
+    if (network.curves[c].points.size() < 2)
+      throw InvalidInput("/curves/" + std::to_string(c) + "/points", "a curve needs at least 2 points");
+}
+
+}  // namespace
+
+CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& options,
+                        const Deadline& deadline) {
+  check_curves(network);
+  const Scale scale = network_scale(network, options);
+  const std::vector<CurveInfo> info = curve_infos(network, scale.tolerance);
+  const Junctions j = find_junctions(network, info, scale, deadline);
+  int snapped = 0;
+  for (std::size_t i = 0; i < j.end_events; ++i)
+    if ((j.nodes[j.event_node[i]].position - j.events[i].point).norm() > 1e-9 * scale.diagonal) ++snapped;
+  std::vector<Edge> edges = cut_curves(network, info, j, scale);
+  deadline.check("cycles");
+  const int dropped = drop_dangling(edges, j.nodes.size());
+
+  Graph g = rotation_system(j, std::move(edges), scale);
+  FaceTracer tracer(g);
+  FaceJudge judge(g, options.min_width * scale.tolerance, deadline);
+  improve_rotation(g, tracer, judge, deadline);
+  const std::vector<Face> faces = trace_faces(g, tracer, deadline);
+
+  // A lone loop is traced on both sides: each set of edges is kept once.
+  std::vector<std::string> verdicts;
+  std::set<std::vector<int>> seen_edge_sets;
+  for (const Face& f : faces) {
+    std::string v = judge.verdict(f);
+    if (v.empty()) {
+      std::vector<int> key;
+      for (int h : f.half_edges) key.push_back(h / 2);
+      std::sort(key.begin(), key.end());
+      if (!seen_edge_sets.insert(key).second) v = "repeated";
+    }
+    verdicts.push_back(std::move(v));
+  }
+  CycleSearch out = assemble(network, g, faces, verdicts);
+  out.snapped_endpoints = snapped;
+  out.dropped_dangling = dropped;
+  if (out.network.cycles.empty())
+    throw InvalidInput("/curves",
+                       "the curves form no closed cycle (ends closer than " +
+                           std::to_string(scale.tolerance) + " were joined; " + std::to_string(dropped) +
+                           " dangling curve" + (dropped == 1 ? "" : "s") + " dropped, " +
+                           std::to_string(out.dropped_thin) + " sliver face" +
+                           (out.dropped_thin == 1 ? "" : "s") + " narrower than that left out)");
   return out;
 }
 

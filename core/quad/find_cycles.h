@@ -3,6 +3,9 @@
 #include "core/deadline.h"
 #include "core/quad/curve_network.h"
 
+#include <string>
+#include <vector>
+
 namespace sketchlift::quad {
 
 /// Tuning of cycle finding. Defaults are ours: the thesis only says the network's
@@ -23,6 +26,12 @@ struct FindCyclesOptions {
   double min_width = 1.0;
 };
 
+/// A traced face that was not kept as a cycle, and why.
+struct LeftOutFace {
+  Cycle curves;        ///< the face as traced, indexing CycleSearch::network.curves
+  std::string reason;  ///< "turns right", "not simple", "repeated", "thinner than min_width"
+};
+
 /// The network after snapping, splitting and cycle tracing.
 struct CycleSearch {
   /// Curves snapped to shared junctions and split at T-junctions (split pieces are named
@@ -32,6 +41,7 @@ struct CycleSearch {
   int snapped_endpoints = 0;  ///< curve ends moved onto a junction they nearly touched
   int dropped_dangling = 0;   ///< curves removed because they lead to an open end
   int dropped_thin = 0;       ///< faces left out as narrower than options.min_width
+  std::vector<LeftOutFace> left_out;  ///< traced faces not kept, with the reason
 };
 
 /// Snaps nearly touching curve ends into junctions, splits curves at T-junctions, drops
