@@ -23,6 +23,20 @@ namespace sketchlift::quad {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+/// A face whose perimeter exceeds this many diagonals of its bounding box winds round part
+/// of the network (a U-shaped face measures about 4.2): no designer draws it as one face.
+constexpr double kMaxWinding = 5.0;
+
+/// A cell of a uniform grid, hashed.
+struct CellKey {
+  long long x, y, z;
+  bool operator==(const CellKey& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+struct CellHash {
+  std::size_t operator()(const CellKey& k) const {
+    return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+  }
+};
 
 // ---------------------------------------------------------------------------------------
 // Scale of the network.
@@ -69,8 +83,8 @@ Scale network_scale(const CurveNetwork& network, const FindCyclesOptions& option
 
 struct Segment {
   int curve;
-  int index;     ///< segment i joins points i and i+1
-  double s0;     ///< arclength at point i
+  int index;     ///< index of its first sample
+  double s0;     ///< arclength at that sample
 };
 
 /// Closest points of segments p0p1 and q0q1: returns {distance, t on p, u on q}.
@@ -123,33 +137,45 @@ double along_separation(const CurveInfo& c, double s1, double s2) {
 std::vector<Contact> find_contacts(const CurveNetwork& net, const std::vector<CurveInfo>& info,
                                    const Scale& scale, const Deadline& deadline) {
   const double tol = scale.tolerance;
+  // Contacts are found on each curve thinned to steps of a quarter tolerance (every
+  // sample of a coarse curve): a grid cell then holds a bounded number of segments of one
+  // curve however dense its sampling, so the cost is linear in the curves' length over the
+  // tolerance, and never above their number of samples.
+  const double step = 0.25 * tol;
   std::vector<Segment> segs;
-  for (std::size_t c = 0; c < net.curves.size(); ++c)
-    for (std::size_t i = 0; i + 1 < net.curves[c].points.size(); ++i)
-      segs.push_back({static_cast<int>(c), static_cast<int>(i), info[c].arclength[i]});
+  std::vector<std::array<int, 2>> seg_points;  // sample indices of each coarse segment's ends
+  for (std::size_t c = 0; c < net.curves.size(); ++c) {
+    const auto& arc = info[c].arclength;
+    int last = 0;
+    for (std::size_t i = 1; i < arc.size(); ++i) {
+      if (arc[i] - arc[last] < step && i + 1 < arc.size()) continue;
+      segs.push_back({static_cast<int>(c), last, arc[last]});
+      seg_points.push_back({last, static_cast<int>(i)});
+      last = static_cast<int>(i);
+    }
+  }
 
   // Uniform grid over segment boxes (grown by the tolerance).
-  const double cell = std::max(tol, scale.spacing);
+  const double cell = tol;
   auto key = [cell](const Vec3& p) {
-    return std::array<long long, 3>{static_cast<long long>(std::floor(p.x() / cell)),
-                                    static_cast<long long>(std::floor(p.y() / cell)),
-                                    static_cast<long long>(std::floor(p.z() / cell))};
+    return CellKey{static_cast<long long>(std::floor(p.x() / cell)), static_cast<long long>(std::floor(p.y() / cell)),
+                   static_cast<long long>(std::floor(p.z() / cell))};
   };
-  std::map<std::array<long long, 3>, std::vector<int>> grid;
+  std::unordered_map<CellKey, std::vector<int>, CellHash> grid;
   std::vector<int> big;  // segments spanning too many cells: tested against everything
   for (std::size_t k = 0; k < segs.size(); ++k) {
     const auto& pts = net.curves[segs[k].curve].points;
-    const Vec3 p = pts[segs[k].index], q = pts[segs[k].index + 1];
+    const Vec3 p = pts[seg_points[k][0]], q = pts[seg_points[k][1]];
     const auto lo = key(p.cwiseMin(q) - Vec3::Constant(tol));
     const auto hi = key(p.cwiseMax(q) + Vec3::Constant(tol));
-    const long long cells = (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
+    const long long cells = (hi.x - lo.x + 1) * (hi.y - lo.y + 1) * (hi.z - lo.z + 1);
     if (cells > 512) {
       big.push_back(static_cast<int>(k));
       continue;
     }
-    for (long long x = lo[0]; x <= hi[0]; ++x)
-      for (long long y = lo[1]; y <= hi[1]; ++y)
-        for (long long z = lo[2]; z <= hi[2]; ++z) grid[{x, y, z}].push_back(static_cast<int>(k));
+    for (long long x = lo.x; x <= hi.x; ++x)
+      for (long long y = lo.y; y <= hi.y; ++y)
+        for (long long z = lo.z; z <= hi.z; ++z) grid[{x, y, z}].push_back(static_cast<int>(k));
   }
   std::vector<std::pair<int, int>> pairs;
   for (const auto& [cellkey, members] : grid)
@@ -169,14 +195,16 @@ std::vector<Contact> find_contacts(const CurveNetwork& net, const std::vector<Cu
     const Segment& t = segs[pairs[n].second];
     const auto& P = net.curves[s.curve].points;
     const auto& Q = net.curves[t.curve].points;
-    const auto [d, tp, uq] = segment_distance(P[s.index], P[s.index + 1], Q[t.index], Q[t.index + 1]);
+    const auto [i0, i1] = seg_points[pairs[n].first];
+    const auto [j0, j1] = seg_points[pairs[n].second];
+    const auto [d, tp, uq] = segment_distance(P[i0], P[i1], Q[j0], Q[j1]);
     if (d >= tol) continue;
-    const double sa = s.s0 + tp * (P[s.index + 1] - P[s.index]).norm();
-    const double sb = t.s0 + uq * (Q[t.index + 1] - Q[t.index]).norm();
+    const double sa = s.s0 + tp * (info[s.curve].arclength[i1] - s.s0);
+    const double sb = t.s0 + uq * (info[t.curve].arclength[j1] - t.s0);
     // A curve is near itself around every point; only far-apart stretches count.
     if (s.curve == t.curve && along_separation(info[s.curve], sa, sb) < 4 * tol) continue;
-    const Vec3 pa = P[s.index] + tp * (P[s.index + 1] - P[s.index]);
-    const Vec3 pb = Q[t.index] + uq * (Q[t.index + 1] - Q[t.index]);
+    const Vec3 pa = P[i0] + tp * (P[i1] - P[i0]);
+    const Vec3 pb = Q[j0] + uq * (Q[j1] - Q[j0]);
     Contact c{d, s.curve, t.curve, sa, sb, 0.5 * (pa + pb)};
     if (c.a > c.b || (c.a == c.b && c.sa > c.sb)) {
       std::swap(c.a, c.b);
@@ -309,6 +337,77 @@ double loop_width(const Polyline3& input, int samples, const Deadline& deadline)
 }
 
 // ---------------------------------------------------------------------------------------
+// Stage 0: gaps. A sketched stroke often stops short of the curve it was aimed at.
+
+/// Distance from p to the polyline pieces of curve `c` next to its point i, and the
+/// closest point.
+std::pair<double, Vec3> near_point_of(const Polyline3& pts, std::size_t i, const Vec3& p) {
+  std::pair<double, Vec3> best{(pts[i] - p).norm(), pts[i]};
+  for (std::size_t j : {i == 0 ? i : i - 1, i}) {
+    if (j + 1 >= pts.size()) continue;
+    const Vec3 a = pts[j], d = pts[j + 1] - pts[j];
+    const double l2 = d.squaredNorm();
+    const double t = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+    const Vec3 x = a + t * d;
+    if ((x - p).norm() < best.first) best = {(x - p).norm(), x};
+  }
+  return best;
+}
+
+/// Extends every curve end that nothing passes within the tolerance by a straight piece to
+/// the closest point of the network within `max_gap` tolerances that lies ahead of it (less
+/// than 75 degrees off its end tangent). Far stretches of its own curve count. One hashed
+/// grid of points with cells of the search radius: O(points). Returns how many ends moved.
+int close_gaps(CurveNetwork& net, const std::vector<CurveInfo>& info, const Scale& scale, double max_gap) {
+  const double tol = scale.tolerance, radius = max_gap * tol;
+  if (radius <= tol) return 0;
+  auto key = [radius](const Vec3& p) {
+    return CellKey{static_cast<long long>(std::floor(p.x() / radius)), static_cast<long long>(std::floor(p.y() / radius)),
+                   static_cast<long long>(std::floor(p.z() / radius))};
+  };
+  std::unordered_map<CellKey, std::vector<std::pair<int, int>>, CellHash> grid;
+  for (std::size_t c = 0; c < net.curves.size(); ++c)
+    for (std::size_t i = 0; i < net.curves[c].points.size(); ++i)
+      grid[key(net.curves[c].points[i])].push_back({static_cast<int>(c), static_cast<int>(i)});
+  std::vector<std::pair<int, Vec3>> extend;  // (2 * curve + end, target)
+  for (std::size_t c = 0; c < net.curves.size(); ++c) {
+    if (info[c].closed) continue;
+    const auto& pts = net.curves[c].points;
+    for (int end = 0; end < 2; ++end) {
+      const Vec3 p = end == 0 ? pts.front() : pts.back();
+      const double s_end = end == 0 ? 0.0 : info[c].length;
+      const Edge piece{0, 0, end == 0 ? pts : Polyline3(pts.rbegin(), pts.rend()), 0, 0, 0};
+      const Vec3 ahead = -end_tangent(piece, 0, std::min(3 * tol, info[c].length / 3));
+      double nearest = std::numeric_limits<double>::infinity(), best = nearest;
+      Vec3 target = p;
+      const CellKey k = key(p);
+      for (long long dx = -1; dx <= 1; ++dx)
+        for (long long dy = -1; dy <= 1; ++dy)
+          for (long long dz = -1; dz <= 1; ++dz) {
+            const auto it = grid.find({k.x + dx, k.y + dy, k.z + dz});
+            if (it == grid.end()) continue;
+            for (const auto& [c2, i] : it->second) {
+              if (c2 == static_cast<int>(c) && along_separation(info[c], s_end, info[c].arclength[i]) < 4 * tol) continue;
+              const auto [d, x] = near_point_of(net.curves[c2].points, static_cast<std::size_t>(i), p);
+              nearest = std::min(nearest, d);
+              if (d < best && d < radius && (x - p).dot(ahead) > std::cos(75 * kPi / 180) * d) {
+                best = d;
+                target = x;
+              }
+            }
+          }
+      if (nearest >= tol && std::isfinite(best)) extend.push_back({static_cast<int>(2 * c + end), target});
+    }
+  }
+  for (const auto& [code, target] : extend) {
+    auto& pts = net.curves[code / 2].points;
+    if (code % 2 == 0) pts.insert(pts.begin(), target);
+    else pts.push_back(target);
+  }
+  return static_cast<int>(extend.size());
+}
+
+// ---------------------------------------------------------------------------------------
 // Stage 1: junctions. Curve ends and contacts become events; events within the tolerance
 // are one junction node.
 
@@ -428,8 +527,8 @@ std::vector<Edge> cut_curve(const CurveNetwork& network, const std::vector<Curve
     if (n0 == n1 && len < 4 * tol) continue;  // a tiny loop inside one junction
     Edge edge{n0, n1, {j.nodes[n0].position}, static_cast<int>(c), 0, 0};
     const double keep_off = 0.25 * scale.spacing;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      if (arc[i] <= e0.s || arc[i] >= e1.s) continue;
+    const auto first = std::upper_bound(arc.begin(), arc.end(), e0.s) - arc.begin();
+    for (std::size_t i = static_cast<std::size_t>(first); i < pts.size() && arc[i] < e1.s; ++i) {
       if ((pts[i] - j.nodes[n0].position).norm() < keep_off ||
           (pts[i] - j.nodes[n1].position).norm() < keep_off)
         continue;
@@ -732,6 +831,7 @@ class FaceJudge {
   std::string verdict(const Face& f) {
     if (!simple(f)) return "not simple";
     if (turning(f) <= 0) return "turns right";
+    if (winding(f) > kMaxWinding) return "winds around";
     if (thin(f)) return "thinner than min_width";
     return "";
   }
@@ -792,6 +892,21 @@ class FaceJudge {
       turning += kPi - interior;
     }
     return turning;
+  }
+  /// Perimeter over the diagonal of the bounding box: pi for a circle, 2.8 for a square,
+  /// 2 for a strip; a face that winds round a part of the network is longer.
+  double winding(const Face& f) const {
+    Vec3 lo = g_.nodes[f.corners[0]].position, hi = lo;
+    double perimeter = 0;
+    for (int h : f.half_edges) {
+      const Edge& e = g_.edges[h / 2];
+      perimeter += e.length;
+      for (const Vec3& p : e.points) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+    }
+    return perimeter / std::max((hi - lo).norm(), 1e-300);
   }
   bool thin(const Face& f) {
     if (min_width_ <= 0) return false;
@@ -950,10 +1065,13 @@ void check_curves(const CurveNetwork& network) {
 
 }  // namespace
 
-CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& options,
+CycleSearch find_cycles(const CurveNetwork& input, const FindCyclesOptions& options,
                         const Deadline& deadline) {
-  check_curves(network);
-  const Scale scale = network_scale(network, options);
+  check_curves(input);
+  const Scale scale = network_scale(input, options);
+  CurveNetwork network = input;
+  network.cycles.clear();
+  const int gaps = close_gaps(network, curve_infos(network, scale.tolerance), scale, options.max_gap);
   const std::vector<CurveInfo> info = curve_infos(network, scale.tolerance);
   const Junctions j = find_junctions(network, info, scale, deadline);
   int snapped = 0;
@@ -985,6 +1103,7 @@ CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& op
   CycleSearch out = assemble(network, g, faces, verdicts);
   out.snapped_endpoints = snapped;
   out.dropped_dangling = dropped;
+  out.closed_gaps = gaps;
   if (out.network.cycles.empty())
     throw InvalidInput("/curves",
                        "the curves form no closed cycle (ends closer than " +

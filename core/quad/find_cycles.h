@@ -24,12 +24,17 @@ struct FindCyclesOptions {
   /// joined at their contacts and bound slivers between them; on the shared car, boat and
   /// spaceship networks those measure 0.15-0.97 tolerances, real faces >= 1.02. Ours.
   double min_width = 1.0;
+  /// A curve end that meets nothing within the snap tolerance is extended by a straight
+  /// piece to the closest curve point ahead of it within this many tolerances (a stroke that
+  /// stops short of the curve it was drawn to; 0 or <= 1: off). On the shared spaceship
+  /// network such gaps measure 1-4 tolerances. Ours.
+  double max_gap = 4.0;
 };
 
 /// A traced face that was not kept as a cycle, and why.
 struct LeftOutFace {
   Cycle curves;        ///< the face as traced, indexing CycleSearch::network.curves
-  std::string reason;  ///< "turns right", "not simple", "repeated", "thinner than min_width"
+  std::string reason;  ///< "not simple", "turns right", "winds around", "thinner than min_width", "repeated"
 };
 
 /// The network after snapping, splitting and cycle tracing.
@@ -40,6 +45,7 @@ struct CycleSearch {
   CurveNetwork network;
   int snapped_endpoints = 0;  ///< curve ends moved onto a junction they nearly touched
   int dropped_dangling = 0;   ///< curves removed because they lead to an open end
+  int closed_gaps = 0;        ///< curve ends extended onto a curve they stopped short of
   int dropped_thin = 0;       ///< faces left out as narrower than options.min_width
   std::vector<LeftOutFace> left_out;  ///< traced faces not kept, with the reason
 };
