@@ -811,7 +811,8 @@ class FaceTracer {
 /// Judges traced faces. A face is kept when it is simple (no edge walked twice, no node
 /// passed twice: a patch boundary bounds a disc), turns left in total about the node
 /// normals (discrete Gauss-Bonnet: the boundary of a face turns by 2 pi minus the
-/// curvature it encloses; the outer face of an open sheet turns right) and is at least
+/// curvature it encloses; the outer face of an open sheet turns right), or by about 0 and
+/// is flat, does not wind round (kMaxWinding) and is at least
 /// `min_width` tolerances wide (two strokes sketched along each other bound slivers).
 class FaceJudge {
  public:
@@ -830,7 +831,8 @@ class FaceJudge {
   /// "" when the face is kept, else why not (a LeftOutFace reason).
   std::string verdict(const Face& f) {
     if (!simple(f)) return "not simple";
-    if (turning(f) <= 0) return "turns right";
+    const double t = turning(f);
+    if (t < -kPi / 2 || (t <= 0 && !planar(f))) return "turns right";
     if (winding(f) > kMaxWinding) return "winds around";
     if (thin(f)) return "thinner than min_width";
     return "";
@@ -892,6 +894,25 @@ class FaceJudge {
       turning += kPi - interior;
     }
     return turning;
+  }
+  /// Whether the face's boundary lies near a plane (its thinnest principal spread is under
+  /// a tenth of its widest). A face whose boundary runs along creases only (a cylinder's
+  /// cap, whose corners' normals are bisectors) turns by about 0 about the node normals;
+  /// it is kept when flat, as the outer face of a bent open sheet never is.
+  bool planar(const Face& f) const {
+    Vec3 mean = Vec3::Zero();
+    std::size_t n = 0;
+    for (int h : f.half_edges)
+      for (const Vec3& p : g_.edges[h / 2].points) {
+        mean += p;
+        ++n;
+      }
+    mean /= static_cast<double>(n);
+    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+    for (int h : f.half_edges)
+      for (const Vec3& p : g_.edges[h / 2].points) m += (p - mean) * (p - mean).transpose();
+    const Eigen::Vector3d lambda = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues();
+    return lambda[0] <= 0.01 * lambda[2];
   }
   /// Perimeter over the diagonal of the bounding box: pi for a circle, 2.8 for a square,
   /// 2 for a strip; a face that winds round a part of the network is longer.

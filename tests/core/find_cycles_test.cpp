@@ -36,6 +36,28 @@ CurveNetwork cube(int samples = 10) {
   return net;
 }
 
+constexpr double kTau = 2 * 3.14159265358979323846;
+
+/// A closed circle of n segments: centre + radius (cos t u + sin t v), t from t0.
+Curve circle(const std::string& id, const Vec3& centre, double radius, const Vec3& u, const Vec3& v,
+             int n = 64, double t0 = 0) {
+  Curve c{id, {}};
+  for (int i = 0; i <= n; ++i) {
+    const double t = t0 + kTau * i / n;
+    c.points.push_back(centre + radius * (std::cos(t) * u + std::sin(t) * v));
+  }
+  c.points.back() = c.points.front();
+  return c;
+}
+
+/// How many cycles use each curve.
+std::vector<int> curve_uses(const CurveNetwork& net) {
+  std::vector<int> uses(net.curves.size(), 0);
+  for (const Cycle& c : net.cycles)
+    for (const CurveRef& r : c) ++uses[static_cast<std::size_t>(r.curve)];
+  return uses;
+}
+
 /// Endpoint of a cycle step (where the walk arrives).
 Vec3 step_end(const CurveNetwork& net, const CurveRef& r) {
   const auto& p = net.curves[r.curve].points;
@@ -238,6 +260,88 @@ TEST(FindCycles, SingleClosedCurveIsOneCycle) {
   const auto result = find_cycles({{c}, {}}, {}, Deadline::never());
   ASSERT_EQ(result.network.cycles.size(), 1u);
   EXPECT_EQ(result.network.cycles[0].size(), 1u);
+}
+
+TEST(FindCycles, CylinderOfTwoCirclesAndTwoSeamsGivesFourFacesEachCurveTwice) {
+  // Issue 11: top and bottom circles joined by two seams. The seams end on the circles'
+  // start points and at their half-way points (T-junctions): 4 arcs + 2 seams, 4 nodes,
+  // and 4 faces (two discs, two halves of the tube) of a closed surface (V - E + F = 2).
+  CurveNetwork net;
+  net.curves = {circle("top", {0, 0, 1}, 1, Vec3::UnitX(), Vec3::UnitY()),
+                circle("bottom", {0, 0, 0}, 1, Vec3::UnitX(), Vec3::UnitY()),
+                line("seam0", {1, 0, 0}, {1, 0, 1}, 20), line("seam1", {-1, 0, 0}, {-1, 0, 1}, 20)};
+  const auto result = find_cycles(net, {}, Deadline::never());
+  EXPECT_EQ(result.network.curves.size(), 6u);
+  ASSERT_EQ(result.network.cycles.size(), 4u);
+  expect_valid_cycles(result.network);
+  for (int n : curve_uses(result.network)) EXPECT_EQ(n, 2);
+  EXPECT_TRUE(result.left_out.empty());
+}
+
+TEST(FindCycles, TorusGridOfFourMeridiansAndThreeParallelsGivesTwelveFaces) {
+  // Closed curves crossing on a torus (R = 2, r = 0.7): 12 X-junctions, 24 arcs (31
+  // curves: each of the 7 loops is also cut where it starts) and 4 x 3 = 12 faces
+  // (V - E + F = 0 counting X-junctions only); every curve bounds two of them.
+  CurveNetwork net;
+  for (int i = 0; i < 4; ++i) {
+    const double phi = kTau * (i + 0.5) / 4;
+    const Vec3 radial(std::cos(phi), std::sin(phi), 0);
+    net.curves.push_back(circle("m" + std::to_string(i), 2 * radial, 0.7, radial, Vec3::UnitZ(), 96));
+  }
+  for (int j = 0; j < 3; ++j) {
+    const double theta = kTau * (j + 0.25) / 3;
+    net.curves.push_back(circle("p" + std::to_string(j), {0, 0, 0.7 * std::sin(theta)},
+                                2 + 0.7 * std::cos(theta), Vec3::UnitX(), Vec3::UnitY(), 256));
+  }
+  const auto result = find_cycles(net, {}, Deadline::never());
+  EXPECT_EQ(result.network.curves.size(), 31u);
+  ASSERT_EQ(result.network.cycles.size(), 12u);
+  expect_valid_cycles(result.network);
+  for (int n : curve_uses(result.network)) EXPECT_EQ(n, 2);
+}
+
+TEST(FindCycles, CubeWhoseCornerNormalsAreMisorientedStillGivesSixFaces) {
+  // A box whose top face is a crease: the four top edges are bent down into a skirt, so
+  // the junction normals are bisectors of faces meeting at right angles. Six faces, each
+  // edge in two of them, as on the plain cube.
+  auto net = cube(20);
+  for (auto& c : net.curves)
+    for (auto& p : c.points)
+      if (p.z() > 0.5) p.z() += 0.3 * std::sin(3.14159265358979323846 * p.x()) * std::sin(3.14159265358979323846 * p.y());
+  const auto result = find_cycles(net, {}, Deadline::never());
+  ASSERT_EQ(result.network.cycles.size(), 6u);
+  for (int n : curve_uses(result.network)) EXPECT_EQ(n, 2);
+}
+
+TEST(FindCycles, StrokeStoppingShortOfItsTargetIsExtendedOntoIt) {
+  // A square whose left side stops 0.06 above the bottom (2 snap tolerances of 0.028).
+  CurveNetwork net;
+  net.curves = {line("a", {0, 0, 0}, {1, 0, 0}), line("b", {1, 0, 0}, {1, 1, 0}),
+                line("c", {1, 1, 0}, {0, 1, 0}), line("d", {0, 1, 0}, {0, 0.06, 0})};
+  const auto result = find_cycles(net, {}, Deadline::never());
+  EXPECT_EQ(result.closed_gaps, 1);
+  EXPECT_EQ(result.dropped_dangling, 0);
+  ASSERT_EQ(result.network.cycles.size(), 1u);
+  EXPECT_NEAR(area_vector(result.network, result.network.cycles[0]).z(), 1.0, 1e-9);
+  FindCyclesOptions off;
+  off.max_gap = 0;
+  EXPECT_THROW(find_cycles(net, off, Deadline::never()), InvalidInput);
+}
+
+TEST(FindCycles, LeftOutFacesSayWhy) {
+  // The over-traced square of OverTracedEdgeGivesNoSliverFaces: its slivers are listed.
+  CurveNetwork net;
+  net.curves = {line("a", {0, 0, 0}, {1, 0, 0}, 50), line("b", {1, 0, 0}, {1, 1, 0}, 50),
+                line("c", {1, 1, 0}, {0, 1, 0}, 50), line("d", {0, 1, 0}, {0, 0, 0}, 50),
+                line("again", {0.1, 0.004, 0}, {0.9, 0.004, 0}, 40)};
+  const auto result = find_cycles(net, {}, Deadline::never());
+  int thin = 0;
+  for (const LeftOutFace& f : result.left_out) {
+    thin += f.reason == "thinner than min_width";
+    EXPECT_FALSE(f.curves.empty());
+  }
+  EXPECT_EQ(thin, result.dropped_thin);
+  EXPECT_GT(thin, 0);
 }
 
 TEST(FindCycles, ExpiredDeadlineThrows) {
