@@ -7,6 +7,7 @@
 #include <string>
 
 #include "api/curves_request.h"
+#include "core/eval/curve_coverage.h"
 #include "core/mesh/mesh_checks.h"
 #include "core/quad/find_cycles.h"
 #include "core/quad/quadrangulate.h"
@@ -61,19 +62,21 @@ TEST_P(SketchedNetwork, QuadrangulatesWithValidQuads) {
   EXPECT_EQ(check.t_junctions, q.t_junctions);
 }
 
-// Closed networks: every curve bounds two cycles, the mesh is watertight. Open ones (dress,
-// iron) have rims; boat has 1 small face whose quads fold at the network's interval counts
-// (reported as unsurfaced, never meshed with folded quads; 3 of its former 4 take a fallback
-// layout, docs/design/quad_fallback.md). Spaceship's 4 faces that folded mesh since long curve
-// edges are densified (quadrangulate.cpp densify_curves).
+// Closed networks: every curve bounds two cycles, the mesh is watertight. The dress is a
+// closed network (top and hem discs split by one cross-section loop: 6 faces). Boat has 1
+// small face whose quads fold at the network's interval counts (reported as unsurfaced, never
+// meshed with folded quads; docs/design/quad_fallback.md). Iron's 34 faces include one of 11
+// curves whose quads fold: its hole leaves the mesh open and the interval counts around it
+// unequal (26 T-junctions). Spaceship's strokes that stop short are extended onto their
+// targets (48 faces); 8 of its faces have no valid layout and are reported.
 INSTANTIATE_TEST_SUITE_P(Shared, SketchedNetwork,
                          ::testing::Values(Expected{"box", 30, 0, true, 0},
                                            Expected{"torus", 16, 0, true, 0},
                                            Expected{"spherecylinder", 16, 0, true, 0},
-                                           Expected{"dress", 2, 0, true, 0},
-                                           Expected{"iron", 29, 0, true, 0},
-                                           Expected{"boat", 55, 1, true, 0},
-                                           Expected{"spaceship", 22, 0, true, 0}),
+                                           Expected{"dress", 6, 0, true, 0},
+                                           Expected{"iron", 34, 1, false, 26},
+                                           Expected{"boat", 57, 1, true, 0},
+                                           Expected{"spaceship", 48, 8, true, 0}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(SketchedNetworks, OverTracedStrokesLeaveNoSliverCycles) {
@@ -84,7 +87,7 @@ TEST(SketchedNetworks, OverTracedStrokesLeaveNoSliverCycles) {
     int cycles;
     int min_thin;
   };
-  for (const Case& c : {Case{"car", 54, 8}, Case{"boat", 55, 20}, Case{"spaceship", 22, 10}}) {
+  for (const Case& c : {Case{"car", 59, 8}, Case{"boat", 57, 20}, Case{"spaceship", 48, 10}}) {
     const quad::CycleSearch s = quad::find_cycles(shared_network(c.name), {}, Deadline(60));
     EXPECT_EQ(static_cast<int>(s.network.cycles.size()), c.cycles) << c.name;
     EXPECT_GE(s.dropped_thin, c.min_thin) << c.name;
@@ -93,6 +96,18 @@ TEST(SketchedNetworks, OverTracedStrokesLeaveNoSliverCycles) {
     for (const auto& cycle : s.network.cycles)
       for (const auto& r : cycle) ++uses[static_cast<size_t>(r.curve)];
     for (size_t k = 0; k < uses.size(); ++k) EXPECT_LE(uses[k], 2) << c.name << " " << k;
+  }
+}
+
+TEST(SketchedNetworks, FoundFacesCoverTheDrawnCurves) {
+  // Issue 11's measure: the share of input curve points within 0.5 % of the bbox diagonal
+  // of the mesh. Dress was 0.25 (2 of its 6 faces found), iron 0.87.
+  for (const char* name : {"dress", "iron", "torus"}) {
+    const quad::CurveNetwork input = shared_network(name);
+    const quad::Quadrangulation q = quad::quadrangulate(input, {}, Deadline(60));
+    std::vector<Polyline3> curves;
+    for (const quad::Curve& c : input.curves) curves.push_back(c.points);
+    EXPECT_GE(eval::curve_coverage(curves, q.mesh).share, 0.999) << name;
   }
 }
 
