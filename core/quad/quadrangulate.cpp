@@ -337,13 +337,65 @@ Quadrangulation quadrangulate(const CurveNetwork& input, const QuadrangulateOpti
 
 namespace {
 
-Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const QuadrangulateOptions& options,
-                                       const Deadline& deadline) {
-  StageTimer timer{options};
+/// The state of one quadrangulation, filled in stage by stage (quadrangulate_at_scale).
+struct Pipeline {
+  const CurveNetwork& input;
+  const QuadrangulateOptions& options;
+  const Deadline& deadline;
+  StageTimer timer;
   Quadrangulation result;
+  double input_diagonal = 0, diagonal = 0;
+  double h = 0;          ///< target edge length
+  double join_tol = 0;   ///< model units
+  int n_cycles = 0;
+  std::vector<CycleBoundary> boundary;
+  BridgedNetwork holes;
+  std::vector<std::vector<int>> corner_samples, real_corners;  ///< real corners are never merged (3.3)
+  std::vector<std::optional<CycleLayout>> general;
+  std::vector<std::optional<std::string>> unsurfaced;
+  std::vector<std::vector<int>> segment_samples, segment_vertices;
+  std::vector<std::map<int, int>> merged_breaks;
+  size_t n_curves = 0;
+  std::vector<std::vector<int>> breaks;  ///< per curve, sorted sample indices
+  SpanGraph graph;
+  std::vector<std::pair<int, int>> keys;  ///< breakpoints (curve, point)
+  std::map<std::pair<int, int>, int> key_index;
+  std::vector<int> key_node;
+  std::map<std::pair<int, int>, int> span_at;  ///< (curve, first point) -> span
+  std::vector<PatchLayout> patches;
+  std::vector<SumConstraint> constraints;
+  IntervalAssignment counts;
+  std::vector<std::vector<int>> span_ids;     ///< per span: mesh vertex ids from node[0] to node[1]
+  std::vector<std::vector<double>> span_t;    ///< per span: their arc-length fractions
+  std::vector<char> on_curve;                 ///< per mesh vertex: lies on an input curve
+  std::vector<char> violated;                 ///< per constraint: sides left unequal
 
-  // ---- cycles ---------------------------------------------------------------------------
-  const double input_diagonal = validate_curves(input);
+  Pipeline(const CurveNetwork& in, const QuadrangulateOptions& opt, const Deadline& d)
+      : input(in), options(opt), deadline(d), timer{opt} {}
+
+  bool is_break(int curve, int point) const {
+    const auto& br = breaks[static_cast<size_t>(curve)];
+    return std::binary_search(br.begin(), br.end(), point);
+  }
+};
+
+/// Stage "cycles": the network with its cycles (found when none are given), densified; the
+/// walked boundary of every cycle; faces with holes bridged (core/quad/interior_loops.h).
+void prepare_cycles(Pipeline& P) {
+  const auto& input = P.input;
+  const auto& options = P.options;
+  const auto& deadline = P.deadline;
+  auto& timer = P.timer;
+  auto& result = P.result;
+  auto& input_diagonal = P.input_diagonal;
+  auto& diagonal = P.diagonal;
+  auto& h = P.h;
+  auto& join_tol = P.join_tol;
+  auto& n_cycles = P.n_cycles;
+  auto& boundary = P.boundary;
+  auto& holes = P.holes;
+  const CurveNetwork& net = P.result.network;
+  input_diagonal = validate_curves(input);
   if (input.cycles.empty() && !input.holes.empty()) {
     throw InvalidInput("/holes", "holes name cycles by index: they need explicit cycles");
   }
@@ -352,34 +404,47 @@ Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const Quadrang
   } else {
     result.network = input;
   }
-  const double diagonal = input.cycles.empty() ? validate_curves(result.network) : input_diagonal;
+  diagonal = input.cycles.empty() ? validate_curves(result.network) : input_diagonal;
   densify_curves(result.network, diagonal);
-  const CurveNetwork& net = result.network;
-  const double h = (options.edge_length > 0 && std::isfinite(options.edge_length))
+  h = (options.edge_length > 0 && std::isfinite(options.edge_length))
                        ? options.edge_length
                        : diagonal / 50.0;
-  const double join_tol = options.join_tolerance * diagonal;
-  const int n_cycles = static_cast<int>(net.cycles.size());
+  join_tol = options.join_tolerance * diagonal;
+  n_cycles = static_cast<int>(net.cycles.size());
   if (n_cycles == 0) throw InvalidInput("/cycles", "the network has no cycles to surface");
-  std::vector<CycleBoundary> boundary;
   boundary.reserve(static_cast<size_t>(n_cycles));
   for (int c = 0; c < n_cycles; ++c) {
     deadline.check("cycles");
     boundary.push_back(cycle_boundary(net, c, CycleBoundaryOptions{join_tol}));
   }
   // Faces with holes become bridged cycles; hole cycles are boundaries only (interior_loops.h).
-  const BridgedNetwork holes = bridge_network_holes(net, boundary);
+  holes = bridge_network_holes(net, boundary);
   if (!net.holes.empty()) {
     result.network = holes.network;
     for (int c = 0; c < n_cycles; ++c) boundary[static_cast<size_t>(c)] = cycle_boundary(net, c, CycleBoundaryOptions{join_tol});
   }
   timer.done("cycles");
+}
 
-  // ---- segmentation: corners, then breakpoints per curve ----------------------------------
-  std::vector<std::vector<int>> corner_samples(static_cast<size_t>(n_cycles));
-  std::vector<std::vector<int>> real_corners(static_cast<size_t>(n_cycles));  // never merged (3.3)
-  std::vector<std::optional<CycleLayout>> general(static_cast<size_t>(n_cycles));
-  std::vector<std::optional<std::string>> unsurfaced(static_cast<size_t>(n_cycles));
+/// Stage "segmentation", per cycle: its corners (thesis 3.2.1); a cycle without exactly four
+/// takes the general layout of 3.2, whose boundary vertices become its breaks. A found cycle
+/// the layouter cannot surface is recorded in `unsurfaced`.
+void segment_cycles(Pipeline& P) {
+  const auto& input = P.input;
+  const auto& options = P.options;
+  const auto& deadline = P.deadline;
+  auto& h = P.h;
+  auto& n_cycles = P.n_cycles;
+  auto& boundary = P.boundary;
+  auto& holes = P.holes;
+  auto& corner_samples = P.corner_samples;
+  auto& real_corners = P.real_corners;
+  auto& general = P.general;
+  auto& unsurfaced = P.unsurfaced;
+  corner_samples.assign(static_cast<size_t>(n_cycles), {});
+  real_corners.assign(static_cast<size_t>(n_cycles), {});  // never merged (3.3)
+  general.assign(static_cast<size_t>(n_cycles), std::nullopt);
+  unsurfaced.assign(static_cast<size_t>(n_cycles), std::nullopt);
   for (int c = 0; c < n_cycles; ++c) {
     deadline.check("segmentation");
     if (holes.is_hole[static_cast<size_t>(c)]) continue;
@@ -414,9 +479,18 @@ Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const Quadrang
       corner_samples[static_cast<size_t>(c)] = layout_boundary_samples(*general[static_cast<size_t>(c)], b);
     }
   }
+}
+
+void locate_segment_starts(Pipeline& P) {
+  auto& n_cycles = P.n_cycles;
+  auto& boundary = P.boundary;
+  auto& corner_samples = P.corner_samples;
+  auto& general = P.general;
+  auto& segment_samples = P.segment_samples;
+  auto& segment_vertices = P.segment_vertices;
   // Boundary sample at the start of every segment (reported per cycle, for diagnostics).
-  std::vector<std::vector<int>> segment_samples(static_cast<size_t>(n_cycles));
-  std::vector<std::vector<int>> segment_vertices(static_cast<size_t>(n_cycles));
+  segment_samples.assign(static_cast<size_t>(n_cycles), {});
+  segment_vertices.assign(static_cast<size_t>(n_cycles), {});
   for (int c = 0; c < n_cycles; ++c) {
     const auto& l = general[static_cast<size_t>(c)];
     if (!l) {
@@ -432,9 +506,20 @@ Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const Quadrang
       segment_samples[static_cast<size_t>(c)].push_back(best);
     }
   }
+}
 
+void merge_breaks(Pipeline& P) {
+  const auto& options = P.options;
+  auto& n_cycles = P.n_cycles;
+  auto& boundary = P.boundary;
+  auto& holes = P.holes;
+  auto& corner_samples = P.corner_samples;
+  auto& real_corners = P.real_corners;
+  auto& segment_samples = P.segment_samples;
+  auto& merged_breaks = P.merged_breaks;
+  const CurveNetwork& net = P.result.network;
   // Thesis 3.3: breaks of neighbouring cycles that nearly meet on a shared curve are merged.
-  std::vector<std::map<int, int>> merged_breaks(static_cast<size_t>(n_cycles));
+  merged_breaks.assign(static_cast<size_t>(n_cycles), {});
   if (options.break_merge_spacings > 0) {
     std::vector<double> spacing;
     for (const Curve& cv : net.curves)
@@ -453,10 +538,18 @@ Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const Quadrang
           if (const auto it = moved.find(k); it != moved.end()) k = it->second;
     }
   }
+}
 
+void collect_breakpoints(Pipeline& P) {
+  auto& n_cycles = P.n_cycles;
+  auto& boundary = P.boundary;
+  auto& corner_samples = P.corner_samples;
+  auto& n_curves = P.n_curves;
+  auto& breaks = P.breaks;
+  const CurveNetwork& net = P.result.network;
   // Breakpoints: both ends of every used curve plus every corner of every cycle using it.
-  const size_t n_curves = net.curves.size();
-  std::vector<std::vector<int>> breaks(n_curves);
+  n_curves = net.curves.size();
+  breaks.assign(n_curves, {});
   for (int c = 0; c < n_cycles; ++c) {
     const CycleBoundary& b = boundary[static_cast<size_t>(c)];
     for (const CurveRef& r : net.cycles[static_cast<size_t>(c)]) {
@@ -472,384 +565,484 @@ Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const Quadrang
     std::sort(br.begin(), br.end());
     br.erase(std::unique(br.begin(), br.end()), br.end());
   }
-  auto is_break = [&](int curve, int point) {
-    const auto& br = breaks[static_cast<size_t>(curve)];
-    return std::binary_search(br.begin(), br.end(), point);
-  };
+}
 
+void build_nodes(Pipeline& P) {
+  auto& join_tol = P.join_tol;
+  auto& n_cycles = P.n_cycles;
+  auto& boundary = P.boundary;
+  auto& segment_samples = P.segment_samples;
+  auto& segment_vertices = P.segment_vertices;
+  auto& n_curves = P.n_curves;
+  auto& breaks = P.breaks;
+  auto& graph = P.graph;
+  auto& keys = P.keys;
+  auto& key_index = P.key_index;
+  auto& key_node = P.key_node;
+  const CurveNetwork& net = P.result.network;
   // Nodes: one per breakpoint key; curve ends that meet (cycle joins, or within the join
   // tolerance) are one node whose position is that of its smallest key.
-  SpanGraph graph;
-  std::vector<std::pair<int, int>> keys;
+  keys.clear();
   for (size_t cv = 0; cv < n_curves; ++cv) {
     for (int p : breaks[cv]) keys.emplace_back(static_cast<int>(cv), p);
   }
-  std::map<std::pair<int, int>, int> key_index;
+  key_index.clear();
   for (size_t k = 0; k < keys.size(); ++k) key_index[keys[k]] = static_cast<int>(k);
   UnionFind uf(keys.size());
-  {
-    auto end_key = [&](const CurveRef& r, bool at_end) {
-      const int last = static_cast<int>(net.curves[static_cast<size_t>(r.curve)].points.size()) - 1;
-      return std::make_pair(r.curve, (at_end != r.reversed) ? last : 0);
-    };
-    for (const Cycle& cyc : net.cycles) {
-      for (size_t s = 0; s < cyc.size(); ++s) {
-        uf.unite(key_index.at(end_key(cyc[s], true)), key_index.at(end_key(cyc[(s + 1) % cyc.size()], false)));
+  auto end_key = [&](const CurveRef& r, bool at_end) {
+    const int last = static_cast<int>(net.curves[static_cast<size_t>(r.curve)].points.size()) - 1;
+    return std::make_pair(r.curve, (at_end != r.reversed) ? last : 0);
+  };
+  for (const Cycle& cyc : net.cycles) {
+    for (size_t s = 0; s < cyc.size(); ++s) {
+      uf.unite(key_index.at(end_key(cyc[s], true)), key_index.at(end_key(cyc[(s + 1) % cyc.size()], false)));
+    }
+  }
+  // Curve ends within the tolerance of each other (sweep along x; deterministic).
+  std::vector<int> ends;
+  for (size_t k = 0; k < keys.size(); ++k) {
+    const int last = static_cast<int>(net.curves[static_cast<size_t>(keys[k].first)].points.size()) - 1;
+    if (keys[k].second == 0 || keys[k].second == last) ends.push_back(static_cast<int>(k));
+  }
+  auto pos = [&](int k) -> const Vec3& {
+    return net.curves[static_cast<size_t>(keys[static_cast<size_t>(k)].first)]
+        .points[static_cast<size_t>(keys[static_cast<size_t>(k)].second)];
+  };
+  std::sort(ends.begin(), ends.end(), [&](int a, int b) {
+    return pos(a).x() != pos(b).x() ? pos(a).x() < pos(b).x() : a < b;
+  });
+  for (size_t a = 0; a < ends.size(); ++a) {
+    for (size_t b = a + 1; b < ends.size() && pos(ends[b]).x() - pos(ends[a]).x() <= join_tol; ++b) {
+      if ((pos(ends[b]) - pos(ends[a])).norm() <= join_tol) uf.unite(ends[a], ends[b]);
+    }
+  }
+  std::vector<int> root_node(keys.size(), -1);
+  key_node.assign(keys.size(), -1);
+  for (size_t k = 0; k < keys.size(); ++k) {
+    const size_t r = static_cast<size_t>(uf.find(static_cast<int>(k)));
+    if (root_node[r] < 0) {
+      root_node[r] = static_cast<int>(graph.nodes.size());
+      graph.nodes.push_back(pos(static_cast<int>(r)));
+    }
+    key_node[k] = root_node[r];
+  }
+  for (int c = 0; c < n_cycles; ++c) {
+    const CycleBoundary& b = boundary[static_cast<size_t>(c)];
+    for (int k : segment_samples[static_cast<size_t>(c)]) {
+      const auto it = key_index.find({b.curve[static_cast<size_t>(k)], b.curve_point[static_cast<size_t>(k)]});
+      segment_vertices[static_cast<size_t>(c)].push_back(
+          it == key_index.end() ? -1 : key_node[static_cast<size_t>(it->second)]);
+    }
+  }
+}
+
+void build_spans(Pipeline& P) {
+  auto& n_curves = P.n_curves;
+  auto& breaks = P.breaks;
+  auto& graph = P.graph;
+  auto& key_index = P.key_index;
+  auto& key_node = P.key_node;
+  auto& span_at = P.span_at;
+  const CurveNetwork& net = P.result.network;
+  // Spans: consecutive breakpoints of each curve.
+  span_at.clear();  // (curve, first point) -> span
+  for (size_t cv = 0; cv < n_curves; ++cv) {
+    const auto& br = breaks[cv];
+    for (size_t t = 0; t + 1 < br.size(); ++t) {
+      Span sp;
+      sp.curve = static_cast<int>(cv);
+      sp.first_point = br[t];
+      const Polyline3& pts = net.curves[cv].points;
+      sp.points.assign(pts.begin() + br[t], pts.begin() + br[t + 1] + 1);
+      sp.length = polyline_length(sp.points);
+      sp.node = {key_node[static_cast<size_t>(key_index.at({static_cast<int>(cv), br[t]}))],
+                 key_node[static_cast<size_t>(key_index.at({static_cast<int>(cv), br[t + 1]}))]};
+      if (!(sp.length > 0)) {
+        throw InvalidInput("/curves/" + std::to_string(cv) + "/points/" + std::to_string(br[t]),
+                           "zero-length piece of curve between a corner and its neighbour");
+      }
+      span_at[{static_cast<int>(cv), br[t]}] = static_cast<int>(graph.spans.size());
+      graph.spans.push_back(std::move(sp));
+    }
+  }
+}
+
+/// The spans along cycle c from boundary sample `from` to boundary sample `to`.
+std::vector<SpanUse> walk(const Pipeline& P, int c, int from, int to) {
+  auto& boundary = P.boundary;
+  auto& span_at = P.span_at;
+  const CurveNetwork& net = P.result.network;
+  const CycleBoundary& b = boundary[static_cast<size_t>(c)];
+  const int m = static_cast<int>(b.points.size());
+  const int steps = static_cast<int>(b.step_start.size());
+  std::vector<SpanUse> uses;
+  int p = from;
+  do {
+    const int step = b.step[static_cast<size_t>(p)];
+    const int next_start = b.step_start[static_cast<size_t>((step + 1) % steps)];
+    int q = (p + 1) % m;
+    while (q != next_start && !P.is_break(b.curve[static_cast<size_t>(q)], b.curve_point[static_cast<size_t>(q)])) {
+      q = (q + 1) % m;
+    }
+    const int curve = b.curve[static_cast<size_t>(p)];
+    const CurveRef& ref = net.cycles[static_cast<size_t>(c)][static_cast<size_t>(step)];
+    const int last = static_cast<int>(net.curves[static_cast<size_t>(curve)].points.size()) - 1;
+    const int a = b.curve_point[static_cast<size_t>(p)];
+    const int e = q == next_start ? (ref.reversed ? 0 : last) : b.curve_point[static_cast<size_t>(q)];
+    const int span = span_at.at({curve, std::min(a, e)});
+    uses.push_back({span, a > e});
+    p = q;
+  } while (p != to);
+  return uses;
+}
+
+/// The patches of cycle c's general layout: its boundary curves walk the spans, its interior
+/// curves become new spans between new nodes.
+void general_patches(Pipeline& P, int c) {
+  auto& holes = P.holes;
+  auto& general = P.general;
+  auto& merged_breaks = P.merged_breaks;
+  auto& graph = P.graph;
+  auto& key_index = P.key_index;
+  auto& key_node = P.key_node;
+  auto& patches = P.patches;
+  const CycleBoundary& b = P.boundary[static_cast<size_t>(c)];
+    const CycleLayout& l = *general[static_cast<size_t>(c)];
+    std::vector<int> sample = layout_vertex_samples(l, b);
+    for (int& k : sample)
+      if (const auto it = merged_breaks[static_cast<size_t>(c)].find(k); it != merged_breaks[static_cast<size_t>(c)].end()) k = it->second;
+    std::vector<int> vnode(l.vertices.size(), -1);
+    for (size_t v = 0; v < l.vertices.size(); ++v) {
+      if (sample[v] >= 0) {
+        const size_t k = static_cast<size_t>(sample[v]);
+        vnode[v] = key_node[static_cast<size_t>(key_index.at({b.curve[k], b.curve_point[k]}))];
+      } else {
+        vnode[v] = static_cast<int>(graph.nodes.size());
+        graph.nodes.push_back(l.vertices[v]);
       }
     }
-    // Curve ends within the tolerance of each other (sweep along x; deterministic).
-    std::vector<int> ends;
-    for (size_t k = 0; k < keys.size(); ++k) {
-      const int last = static_cast<int>(net.curves[static_cast<size_t>(keys[k].first)].points.size()) - 1;
-      if (keys[k].second == 0 || keys[k].second == last) ends.push_back(static_cast<int>(k));
-    }
-    auto pos = [&](int k) -> const Vec3& {
-      return net.curves[static_cast<size_t>(keys[static_cast<size_t>(k)].first)]
-          .points[static_cast<size_t>(keys[static_cast<size_t>(k)].second)];
-    };
-    std::sort(ends.begin(), ends.end(), [&](int a, int b) {
-      return pos(a).x() != pos(b).x() ? pos(a).x() < pos(b).x() : a < b;
-    });
-    for (size_t a = 0; a < ends.size(); ++a) {
-      for (size_t b = a + 1; b < ends.size() && pos(ends[b]).x() - pos(ends[a]).x() <= join_tol; ++b) {
-        if ((pos(ends[b]) - pos(ends[a])).norm() <= join_tol) uf.unite(ends[a], ends[b]);
-      }
-    }
-    std::vector<int> root_node(keys.size(), -1);
-    std::vector<int> key_node(keys.size());
-    for (size_t k = 0; k < keys.size(); ++k) {
-      const size_t r = static_cast<size_t>(uf.find(static_cast<int>(k)));
-      if (root_node[r] < 0) {
-        root_node[r] = static_cast<int>(graph.nodes.size());
-        graph.nodes.push_back(pos(static_cast<int>(r)));
-      }
-      key_node[k] = root_node[r];
-    }
-    for (int c = 0; c < n_cycles; ++c) {
-      const CycleBoundary& b = boundary[static_cast<size_t>(c)];
-      for (int k : segment_samples[static_cast<size_t>(c)]) {
-        const auto it = key_index.find({b.curve[static_cast<size_t>(k)], b.curve_point[static_cast<size_t>(k)]});
-        segment_vertices[static_cast<size_t>(c)].push_back(
-            it == key_index.end() ? -1 : key_node[static_cast<size_t>(it->second)]);
-      }
-    }
-    // Spans: consecutive breakpoints of each curve.
-    std::map<std::pair<int, int>, int> span_at;  // (curve, first point) -> span
-    for (size_t cv = 0; cv < n_curves; ++cv) {
-      const auto& br = breaks[cv];
-      for (size_t t = 0; t + 1 < br.size(); ++t) {
+    std::vector<std::vector<SpanUse>> curve_uses(l.curves.size());
+    for (size_t e = 0; e < l.curves.size(); ++e) {
+      const int from = l.curve_ends[e][0], to = l.curve_ends[e][1];
+      if (l.curve_segment[e] >= 0) {
+        std::array<int, 2> ends{sample[static_cast<size_t>(from)], sample[static_cast<size_t>(to)]};
+        if (holes.has_holes[static_cast<size_t>(c)]) ends = boundary_piece_range(b, ends[0], ends[1], polyline_length(l.curves[e]));
+        curve_uses[e] = walk(P, c, ends[0], ends[1]);
+      } else {
         Span sp;
-        sp.curve = static_cast<int>(cv);
-        sp.first_point = br[t];
-        const Polyline3& pts = net.curves[cv].points;
-        sp.points.assign(pts.begin() + br[t], pts.begin() + br[t + 1] + 1);
+        sp.points = l.curves[e];
+        sp.node = {vnode[static_cast<size_t>(from)], vnode[static_cast<size_t>(to)]};
         sp.length = polyline_length(sp.points);
-        sp.node = {key_node[static_cast<size_t>(key_index.at({static_cast<int>(cv), br[t]}))],
-                   key_node[static_cast<size_t>(key_index.at({static_cast<int>(cv), br[t + 1]}))]};
-        if (!(sp.length > 0)) {
-          throw InvalidInput("/curves/" + std::to_string(cv) + "/points/" + std::to_string(br[t]),
-                             "zero-length piece of curve between a corner and its neighbour");
-        }
-        span_at[{static_cast<int>(cv), br[t]}] = static_cast<int>(graph.spans.size());
+        curve_uses[e] = {{static_cast<int>(graph.spans.size()), false}};
         graph.spans.push_back(std::move(sp));
       }
     }
-
-    // ---- the layouters: four-sided cycles are one patch, sides from corner to corner;
-    // other cycles take the patches of their general layout (core/quad/cycle_layout.h) ----
-    // The spans along cycle c from boundary sample `from` to boundary sample `to`.
-    auto walk = [&](int c, int from, int to) {
-      const CycleBoundary& b = boundary[static_cast<size_t>(c)];
-      const int m = static_cast<int>(b.points.size());
-      const int steps = static_cast<int>(b.step_start.size());
-      std::vector<SpanUse> uses;
-      int p = from;
-      do {
-        const int step = b.step[static_cast<size_t>(p)];
-        const int next_start = b.step_start[static_cast<size_t>((step + 1) % steps)];
-        int q = (p + 1) % m;
-        while (q != next_start && !is_break(b.curve[static_cast<size_t>(q)], b.curve_point[static_cast<size_t>(q)])) {
-          q = (q + 1) % m;
-        }
-        const int curve = b.curve[static_cast<size_t>(p)];
-        const CurveRef& ref = net.cycles[static_cast<size_t>(c)][static_cast<size_t>(step)];
-        const int last = static_cast<int>(net.curves[static_cast<size_t>(curve)].points.size()) - 1;
-        const int a = b.curve_point[static_cast<size_t>(p)];
-        const int e = q == next_start ? (ref.reversed ? 0 : last) : b.curve_point[static_cast<size_t>(q)];
-        const int span = span_at.at({curve, std::min(a, e)});
-        uses.push_back({span, a > e});
-        p = q;
-      } while (p != to);
-      return uses;
-    };
-    std::vector<PatchLayout> patches;
-    for (int c = 0; c < n_cycles; ++c) {
-      if (unsurfaced[static_cast<size_t>(c)]) continue;
-      if (holes.is_hole[static_cast<size_t>(c)]) continue;
-      const CycleBoundary& b = boundary[static_cast<size_t>(c)];
-      const auto& corners = corner_samples[static_cast<size_t>(c)];
-      if (general[static_cast<size_t>(c)]) {
-        const CycleLayout& l = *general[static_cast<size_t>(c)];
-        std::vector<int> sample = layout_vertex_samples(l, b);
-        for (int& k : sample)
-          if (const auto it = merged_breaks[static_cast<size_t>(c)].find(k); it != merged_breaks[static_cast<size_t>(c)].end()) k = it->second;
-        std::vector<int> vnode(l.vertices.size(), -1);
-        for (size_t v = 0; v < l.vertices.size(); ++v) {
-          if (sample[v] >= 0) {
-            const size_t k = static_cast<size_t>(sample[v]);
-            vnode[v] = key_node[static_cast<size_t>(key_index.at({b.curve[k], b.curve_point[k]}))];
-          } else {
-            vnode[v] = static_cast<int>(graph.nodes.size());
-            graph.nodes.push_back(l.vertices[v]);
-          }
-        }
-        std::vector<std::vector<SpanUse>> curve_uses(l.curves.size());
-        for (size_t e = 0; e < l.curves.size(); ++e) {
-          const int from = l.curve_ends[e][0], to = l.curve_ends[e][1];
-          if (l.curve_segment[e] >= 0) {
-            std::array<int, 2> ends{sample[static_cast<size_t>(from)], sample[static_cast<size_t>(to)]};
-            if (holes.has_holes[static_cast<size_t>(c)]) ends = boundary_piece_range(b, ends[0], ends[1], polyline_length(l.curves[e]));
-            curve_uses[e] = walk(c, ends[0], ends[1]);
-          } else {
-            Span sp;
-            sp.points = l.curves[e];
-            sp.node = {vnode[static_cast<size_t>(from)], vnode[static_cast<size_t>(to)]};
-            sp.length = polyline_length(sp.points);
-            curve_uses[e] = {{static_cast<int>(graph.spans.size()), false}};
-            graph.spans.push_back(std::move(sp));
-          }
-        }
-        for (const LayoutPatch& lp : l.patches) {
-          PatchLayout patch;
-          patch.cycle = c;
-          for (int k = 0; k < 4; ++k) {
-            std::vector<SpanUse> uses = curve_uses[static_cast<size_t>(lp.sides[k])];
-            if (lp.reversed[k]) {
-              std::reverse(uses.begin(), uses.end());
-              for (SpanUse& u : uses) u.reversed = !u.reversed;
-            }
-            patch.sides[static_cast<size_t>(k)] = std::move(uses);
-          }
-          patches.push_back(std::move(patch));
-        }
-        continue;
-      }
+    for (const LayoutPatch& lp : l.patches) {
       PatchLayout patch;
       patch.cycle = c;
-      for (int side = 0; side < 4; ++side) {
-        patch.sides[static_cast<size_t>(side)] =
-            walk(c, corners[static_cast<size_t>(side)], corners[static_cast<size_t>((side + 1) % 4)]);
+      for (int k = 0; k < 4; ++k) {
+        std::vector<SpanUse> uses = curve_uses[static_cast<size_t>(lp.sides[k])];
+        if (lp.reversed[k]) {
+          std::reverse(uses.begin(), uses.end());
+          for (SpanUse& u : uses) u.reversed = !u.reversed;
+        }
+        patch.sides[static_cast<size_t>(k)] = std::move(uses);
       }
       patches.push_back(std::move(patch));
     }
-    timer.done("segmentation");
+}
 
-    // ---- layout: interval counts ----------------------------------------------------------
-    std::vector<int> minimum(graph.spans.size());
-    std::vector<double> lengths(graph.spans.size());
-    for (size_t s = 0; s < graph.spans.size(); ++s) {
-      const double want = std::max(1.0, std::round(graph.spans[s].length / h));
-      if (want > options.max_quads) {
-        throw InvalidInput("/options/edge_length", "edge_length is too small for this network");
-      }
-      minimum[s] = static_cast<int>(want);
-      lengths[s] = graph.spans[s].length;
+/// The layouters: a four-sided cycle is one patch, sides from corner to corner; other
+/// cycles take the patches of their general layout (core/quad/cycle_layout.h).
+void layout_patches(Pipeline& P) {
+  auto& n_cycles = P.n_cycles;
+  auto& holes = P.holes;
+  auto& corner_samples = P.corner_samples;
+  auto& general = P.general;
+  auto& unsurfaced = P.unsurfaced;
+  auto& patches = P.patches;
+  patches.clear();
+  for (int c = 0; c < n_cycles; ++c) {
+    if (unsurfaced[static_cast<size_t>(c)]) continue;
+    if (holes.is_hole[static_cast<size_t>(c)]) continue;
+    const auto& corners = corner_samples[static_cast<size_t>(c)];
+    if (general[static_cast<size_t>(c)]) {
+      general_patches(P, c);
+      continue;
     }
-    auto side_sum = [](const std::vector<SpanUse>& side, const std::vector<int>& count) {
-      double n = 0;
-      for (const SpanUse& u : side) n += count[static_cast<size_t>(u.span)];
-      return n;
-    };
-    {
-      double estimate = 0;
-      for (const PatchLayout& p : patches) {
-        estimate += std::max(side_sum(p.sides[0], minimum), side_sum(p.sides[2], minimum)) *
-                    std::max(side_sum(p.sides[1], minimum), side_sum(p.sides[3], minimum));
-      }
-      if (estimate > options.max_quads) {
-        std::ostringstream msg;
-        msg << "edge_length " << h << " would make about " << estimate << " quads (limit "
-            << options.max_quads << ")";
-        throw InvalidInput("/options/edge_length", msg.str());
-      }
+    PatchLayout patch;
+    patch.cycle = c;
+    for (int side = 0; side < 4; ++side) {
+      patch.sides[static_cast<size_t>(side)] =
+          walk(P, c, corners[static_cast<size_t>(side)], corners[static_cast<size_t>((side + 1) % 4)]);
     }
-    std::vector<SumConstraint> constraints;
+    patches.push_back(std::move(patch));
+  }
+}
+
+/// Stage "layout": one interval count per span, equal on opposite sides of every patch
+/// (thesis 3.3; core/quad/interval_assignment.h).
+void assign_counts(Pipeline& P) {
+  const auto& options = P.options;
+  const auto& deadline = P.deadline;
+  auto& h = P.h;
+  auto& graph = P.graph;
+  auto& patches = P.patches;
+  auto& constraints = P.constraints;
+  auto& counts = P.counts;
+  std::vector<int> minimum(graph.spans.size());
+  std::vector<double> lengths(graph.spans.size());
+  for (size_t s = 0; s < graph.spans.size(); ++s) {
+    const double want = std::max(1.0, std::round(graph.spans[s].length / h));
+    if (want > options.max_quads) {
+      throw InvalidInput("/options/edge_length", "edge_length is too small for this network");
+    }
+    minimum[s] = static_cast<int>(want);
+    lengths[s] = graph.spans[s].length;
+  }
+  auto side_sum = [](const std::vector<SpanUse>& side, const std::vector<int>& count) {
+    double n = 0;
+    for (const SpanUse& u : side) n += count[static_cast<size_t>(u.span)];
+    return n;
+  };
+  {
+    double estimate = 0;
     for (const PatchLayout& p : patches) {
-      for (int pair = 0; pair < 2; ++pair) {
-        SumConstraint sc;
-        for (int k = 0; k < 2; ++k) {
-          for (const SpanUse& u : p.sides[static_cast<size_t>(pair + 2 * k)]) sc.sides[static_cast<size_t>(k)].push_back(u.span);
-        }
-        constraints.push_back(std::move(sc));
-      }
+      estimate += std::max(side_sum(p.sides[0], minimum), side_sum(p.sides[2], minimum)) *
+                  std::max(side_sum(p.sides[1], minimum), side_sum(p.sides[3], minimum));
     }
-    const IntervalAssignment counts = assign_intervals(minimum, lengths, constraints, options.intervals, deadline);
-    {
-      double total = 0;
-      for (const PatchLayout& p : patches) {
-        total += std::max(side_sum(p.sides[0], counts.count), side_sum(p.sides[2], counts.count)) *
-                 std::max(side_sum(p.sides[1], counts.count), side_sum(p.sides[3], counts.count));
-      }
-      if (total > options.max_quads) {
-        throw InvalidInput("/options/edge_length", "edge_length is too small for this network");
-      }
+    if (estimate > options.max_quads) {
+      std::ostringstream msg;
+      msg << "edge_length " << h << " would make about " << estimate << " quads (limit "
+          << options.max_quads << ")";
+      throw InvalidInput("/options/edge_length", msg.str());
     }
-    timer.done("layout");
+  }
+  constraints.clear();
+  for (const PatchLayout& p : patches) {
+    for (int pair = 0; pair < 2; ++pair) {
+      SumConstraint sc;
+      for (int k = 0; k < 2; ++k) {
+        for (const SpanUse& u : p.sides[static_cast<size_t>(pair + 2 * k)]) sc.sides[static_cast<size_t>(k)].push_back(u.span);
+      }
+      constraints.push_back(std::move(sc));
+    }
+  }
+  counts = assign_intervals(minimum, lengths, constraints, options.intervals, deadline);
+  {
+    double total = 0;
+    for (const PatchLayout& p : patches) {
+      total += std::max(side_sum(p.sides[0], counts.count), side_sum(p.sides[2], counts.count)) *
+               std::max(side_sum(p.sides[1], counts.count), side_sum(p.sides[3], counts.count));
+    }
+    if (total > options.max_quads) {
+      throw InvalidInput("/options/edge_length", "edge_length is too small for this network");
+    }
+  }
+}
 
-    // ---- meshing ---------------------------------------------------------------------------
-    PolyMesh& mesh = result.mesh;
-    mesh.vertices = graph.nodes;
-    // Every span sampled once: vertex ids and arc-length fractions from node[0] to node[1].
-    std::vector<std::vector<int>> span_ids(graph.spans.size());
-    std::vector<std::vector<double>> span_t(graph.spans.size());
-    std::vector<char> on_curve;  // per mesh vertex: lies on an input curve
-    for (size_t s = 0; s < graph.spans.size(); ++s) {
-      deadline.check("meshing");
-      const Span& sp = graph.spans[s];
-      const int n = counts.count[s];
-      const Polyline3 pts = resample(sp.points, n);
-      span_ids[s].push_back(sp.node[0]);
-      span_t[s].push_back(0.0);
-      for (int k = 1; k < n; ++k) {
-        span_ids[s].push_back(static_cast<int>(mesh.vertices.size()));
-        mesh.vertices.push_back(pts[static_cast<size_t>(k)]);
-        span_t[s].push_back(static_cast<double>(k) / n);
-      }
-      span_ids[s].push_back(sp.node[1]);
-      span_t[s].push_back(1.0);
-      if (sp.curve >= 0) {  // samples of input curves: fixed for untangle_folds below
-        on_curve.resize(mesh.vertices.size(), 0);
-        for (int v : span_ids[s]) on_curve[static_cast<size_t>(v)] = 1;
-      }
+/// Stage "meshing", first step: the span nodes, then every span sampled once.
+void sample_spans(Pipeline& P) {
+  const auto& deadline = P.deadline;
+  auto& graph = P.graph;
+  auto& constraints = P.constraints;
+  auto& counts = P.counts;
+  auto& span_ids = P.span_ids;
+  auto& span_t = P.span_t;
+  auto& on_curve = P.on_curve;
+  auto& violated = P.violated;
+  PolyMesh& mesh = P.result.mesh;
+  mesh.vertices = graph.nodes;
+  // Every span sampled once: vertex ids and arc-length fractions from node[0] to node[1].
+  span_ids.assign(graph.spans.size(), {});
+  span_t.assign(graph.spans.size(), {});
+  on_curve.clear();
+  for (size_t s = 0; s < graph.spans.size(); ++s) {
+    deadline.check("meshing");
+    const Span& sp = graph.spans[s];
+    const int n = counts.count[s];
+    const Polyline3 pts = resample(sp.points, n);
+    span_ids[s].push_back(sp.node[0]);
+    span_t[s].push_back(0.0);
+    for (int k = 1; k < n; ++k) {
+      span_ids[s].push_back(static_cast<int>(mesh.vertices.size()));
+      mesh.vertices.push_back(pts[static_cast<size_t>(k)]);
+      span_t[s].push_back(static_cast<double>(k) / n);
     }
-    std::vector<char> violated(constraints.size(), 0);
-    for (int k : counts.violated) violated[static_cast<size_t>(k)] = 1;
-
-    for (size_t pi = 0; pi < patches.size(); ++pi) {
-      deadline.check("meshing");
-      const PatchLayout& patch = patches[pi];
-      std::array<std::vector<int>, 4> ids;
-      std::array<std::vector<double>, 4> par;
-      std::array<Polyline3, 4> full;  // the side at input resolution (for resampling)
-      for (size_t side = 0; side < 4; ++side) {
-        double offset = 0;
-        const double side_len = [&] {
-          double l = 0;
-          for (const SpanUse& u : patch.sides[side]) l += graph.spans[static_cast<size_t>(u.span)].length;
-          return l;
-        }();
-        for (const SpanUse& u : patch.sides[side]) {
-          const size_t s = static_cast<size_t>(u.span);
-          const Span& sp = graph.spans[s];
-          const size_t n = span_ids[s].size();
-          for (size_t k = ids[side].empty() ? 0 : 1; k < n; ++k) {
-            const size_t kk = u.reversed ? n - 1 - k : k;
-            ids[side].push_back(span_ids[s][kk]);
-            const double t = u.reversed ? 1.0 - span_t[s][kk] : span_t[s][kk];
-            par[side].push_back((offset + t * sp.length) / side_len);
-          }
-          for (size_t k = full[side].empty() ? 0 : 1; k < sp.points.size(); ++k) {
-            full[side].push_back(u.reversed ? sp.points[sp.points.size() - 1 - k] : sp.points[k]);
-          }
-          offset += sp.length;
-        }
-        par[side].back() = 1.0;
-      }
-      // A pair of opposite sides the assignment could not equalise: resample the coarser
-      // side on its own with the finer count (its vertices are then not shared: T-junctions).
-      for (size_t pair = 0; pair < 2; ++pair) {
-        if (!violated[2 * pi + pair]) continue;
-        const size_t a = pair, b = pair + 2;
-        const size_t coarse = ids[a].size() < ids[b].size() ? a : b;
-        const int n = static_cast<int>(std::max(ids[a].size(), ids[b].size())) - 1;
-        const Polyline3 pts = resample(full[coarse], n);
-        const int first = ids[coarse].front(), last = ids[coarse].back();
-        ids[coarse].assign(1, first);
-        par[coarse].assign(1, 0.0);
-        for (int k = 1; k < n; ++k) {
-          ids[coarse].push_back(static_cast<int>(mesh.vertices.size()));
-          mesh.vertices.push_back(pts[static_cast<size_t>(k)]);
-          par[coarse].push_back(static_cast<double>(k) / n);
-        }
-        ids[coarse].push_back(last);
-        par[coarse].push_back(1.0);
-        on_curve.resize(mesh.vertices.size(), 0);  // a resampled side stays on its curve
-        for (int v : ids[coarse]) on_curve[static_cast<size_t>(v)] = 1;
-      }
-      CoonsBoundary cb;
-      for (size_t side = 0; side < 4; ++side) {
-        for (int v : ids[side]) cb.sides[side].push_back(mesh.vertices[static_cast<size_t>(v)]);
-        cb.params[side] = par[side];
-      }
-      const CoonsGrid grid = coons_patch(cb);
-      const int nu = grid.nu, nv = grid.nv;
-      std::vector<int> gid(static_cast<size_t>((nu + 1) * (nv + 1)), -1);
-      auto g = [&](int i, int j) -> int& { return gid[static_cast<size_t>(j * (nu + 1) + i)]; };
-      for (int i = 0; i <= nu; ++i) {
-        g(i, 0) = ids[0][static_cast<size_t>(i)];
-        g(i, nv) = ids[2][static_cast<size_t>(nu - i)];
-      }
-      for (int j = 0; j <= nv; ++j) {
-        g(nu, j) = ids[1][static_cast<size_t>(j)];
-        g(0, j) = ids[3][static_cast<size_t>(nv - j)];
-      }
-      for (int j = 1; j < nv; ++j) {
-        deadline.check("meshing");  // one patch may hold most of the mesh: check per row
-        for (int i = 1; i < nu; ++i) {
-          g(i, j) = static_cast<int>(mesh.vertices.size());
-          mesh.vertices.push_back(grid.at(i, j));
-        }
-      }
-      const int first_face = static_cast<int>(mesh.faces.size());
-      for (int j = 0; j < nv; ++j) {
-        for (int i = 0; i < nu; ++i) mesh.faces.push_back({g(i, j), g(i + 1, j), g(i + 1, j + 1), g(i, j + 1)});
-      }
-      Patch out;
-      out.cycle = patch.cycle;
-      out.corners = {g(0, 0), g(nu, 0), g(nu, nv), g(0, nv)};
-      out.grid = {nu, nv};
-      out.first_face = first_face;
-      result.patches.push_back(out);
-    }
-
-    // Slightly folded quads (a dart at a patch corner of a coarse grid) are repaired by
-    // smoothing the free vertices near them; vertices on input curves stay where they are.
-    {
-      std::vector<int> face_cycle(mesh.faces.size(), -1);
-      for (const Patch& p : result.patches)
-        std::fill_n(face_cycle.begin() + p.first_face, p.grid[0] * p.grid[1], p.cycle);
+    span_ids[s].push_back(sp.node[1]);
+    span_t[s].push_back(1.0);
+    if (sp.curve >= 0) {  // samples of input curves: fixed for untangle_folds below
       on_curve.resize(mesh.vertices.size(), 0);
-      untangle_folds(mesh, on_curve, face_cycle);
+      for (int v : span_ids[s]) on_curve[static_cast<size_t>(v)] = 1;
     }
+  }
+  violated.assign(constraints.size(), 0);
+  for (int k : counts.violated) violated[static_cast<size_t>(k)] = 1;
+}
 
-    // Drop vertices no face uses (span samples replaced by a resampled side), keeping order.
-    const bool skipped_any = std::any_of(unsurfaced.begin(), unsurfaced.end(), [](const auto& u) { return u.has_value(); });
-    if (!counts.violated.empty() || skipped_any)
-      drop_cycles(result, segment_vertices, std::vector<char>(static_cast<size_t>(n_cycles), 0));
+/// One patch meshed as a Coons grid on its four sides' samples.
+void mesh_patch(Pipeline& P, size_t pi) {
+  const auto& deadline = P.deadline;
+  auto& result = P.result;
+  auto& graph = P.graph;
+  auto& patches = P.patches;
+  auto& span_ids = P.span_ids;
+  auto& span_t = P.span_t;
+  auto& on_curve = P.on_curve;
+  auto& violated = P.violated;
+  PolyMesh& mesh = P.result.mesh;
+  deadline.check("meshing");
+  const PatchLayout& patch = patches[pi];
+  std::array<std::vector<int>, 4> ids;
+  std::array<std::vector<double>, 4> par;
+  std::array<Polyline3, 4> full;  // the side at input resolution (for resampling)
+  for (size_t side = 0; side < 4; ++side) {
+    double offset = 0;
+    const double side_len = [&] {
+      double l = 0;
+      for (const SpanUse& u : patch.sides[side]) l += graph.spans[static_cast<size_t>(u.span)].length;
+      return l;
+    }();
+    for (const SpanUse& u : patch.sides[side]) {
+      const size_t s = static_cast<size_t>(u.span);
+      const Span& sp = graph.spans[s];
+      const size_t n = span_ids[s].size();
+      for (size_t k = ids[side].empty() ? 0 : 1; k < n; ++k) {
+        const size_t kk = u.reversed ? n - 1 - k : k;
+        ids[side].push_back(span_ids[s][kk]);
+        const double t = u.reversed ? 1.0 - span_t[s][kk] : span_t[s][kk];
+        par[side].push_back((offset + t * sp.length) / side_len);
+      }
+      for (size_t k = full[side].empty() ? 0 : 1; k < sp.points.size(); ++k) {
+        full[side].push_back(u.reversed ? sp.points[sp.points.size() - 1 - k] : sp.points[k]);
+      }
+      offset += sp.length;
+    }
+    par[side].back() = 1.0;
+  }
+  // A pair of opposite sides the assignment could not equalise: resample the coarser
+  // side on its own with the finer count (its vertices are then not shared: T-junctions).
+  for (size_t pair = 0; pair < 2; ++pair) {
+    if (!violated[2 * pi + pair]) continue;
+    const size_t a = pair, b = pair + 2;
+    const size_t coarse = ids[a].size() < ids[b].size() ? a : b;
+    const int n = static_cast<int>(std::max(ids[a].size(), ids[b].size())) - 1;
+    const Polyline3 pts = resample(full[coarse], n);
+    const int first = ids[coarse].front(), last = ids[coarse].back();
+    ids[coarse].assign(1, first);
+    par[coarse].assign(1, 0.0);
+    for (int k = 1; k < n; ++k) {
+      ids[coarse].push_back(static_cast<int>(mesh.vertices.size()));
+      mesh.vertices.push_back(pts[static_cast<size_t>(k)]);
+      par[coarse].push_back(static_cast<double>(k) / n);
+    }
+    ids[coarse].push_back(last);
+    par[coarse].push_back(1.0);
+    on_curve.resize(mesh.vertices.size(), 0);  // a resampled side stays on its curve
+    for (int v : ids[coarse]) on_curve[static_cast<size_t>(v)] = 1;
+  }
+  CoonsBoundary cb;
+  for (size_t side = 0; side < 4; ++side) {
+    for (int v : ids[side]) cb.sides[side].push_back(mesh.vertices[static_cast<size_t>(v)]);
+    cb.params[side] = par[side];
+  }
+  const CoonsGrid grid = coons_patch(cb);
+  const int nu = grid.nu, nv = grid.nv;
+  std::vector<int> gid(static_cast<size_t>((nu + 1) * (nv + 1)), -1);
+  auto g = [&](int i, int j) -> int& { return gid[static_cast<size_t>(j * (nu + 1) + i)]; };
+  for (int i = 0; i <= nu; ++i) {
+    g(i, 0) = ids[0][static_cast<size_t>(i)];
+    g(i, nv) = ids[2][static_cast<size_t>(nu - i)];
+  }
+  for (int j = 0; j <= nv; ++j) {
+    g(nu, j) = ids[1][static_cast<size_t>(j)];
+    g(0, j) = ids[3][static_cast<size_t>(nv - j)];
+  }
+  for (int j = 1; j < nv; ++j) {
+    deadline.check("meshing");  // one patch may hold most of the mesh: check per row
+    for (int i = 1; i < nu; ++i) {
+      g(i, j) = static_cast<int>(mesh.vertices.size());
+      mesh.vertices.push_back(grid.at(i, j));
+    }
+  }
+  const int first_face = static_cast<int>(mesh.faces.size());
+  for (int j = 0; j < nv; ++j) {
+    for (int i = 0; i < nu; ++i) mesh.faces.push_back({g(i, j), g(i + 1, j), g(i + 1, j + 1), g(i, j + 1)});
+  }
+  Patch out;
+  out.cycle = patch.cycle;
+  out.corners = {g(0, 0), g(nu, 0), g(nu, nv), g(0, nv)};
+  out.grid = {nu, nv};
+  out.first_face = first_face;
+  result.patches.push_back(out);
+}
+
+void tidy_mesh(Pipeline& P) {
+  auto& result = P.result;
+  auto& n_cycles = P.n_cycles;
+  auto& unsurfaced = P.unsurfaced;
+  auto& segment_vertices = P.segment_vertices;
+  auto& counts = P.counts;
+  auto& on_curve = P.on_curve;
+  PolyMesh& mesh = P.result.mesh;
+  // Slightly folded quads (a dart at a patch corner of a coarse grid) are repaired by
+  // smoothing the free vertices near them; vertices on input curves stay where they are.
+  {
+    std::vector<int> face_cycle(mesh.faces.size(), -1);
+    for (const Patch& p : result.patches)
+      std::fill_n(face_cycle.begin() + p.first_face, p.grid[0] * p.grid[1], p.cycle);
+    on_curve.resize(mesh.vertices.size(), 0);
+    untangle_folds(mesh, on_curve, face_cycle);
   }
 
+  // Drop vertices no face uses (span samples replaced by a resampled side), keeping order.
+  const bool skipped_any = std::any_of(unsurfaced.begin(), unsurfaced.end(), [](const auto& u) { return u.has_value(); });
+  if (!counts.violated.empty() || skipped_any)
+    drop_cycles(result, segment_vertices, std::vector<char>(static_cast<size_t>(n_cycles), 0));
+}
+
+void drop_folded_cycles(Pipeline& P) {
+  const auto& input = P.input;
+  auto& result = P.result;
+  auto& n_cycles = P.n_cycles;
+  auto& general = P.general;
+  auto& unsurfaced = P.unsurfaced;
+  auto& segment_samples = P.segment_samples;
+  auto& segment_vertices = P.segment_vertices;
   // A cycle whose quads fold is never returned as if it were surfaced: a requested cycle is
   // Unsolvable at its pointer; a found one is left out and reported like one the layouter
   // could not surface (its layout does not fit the face). Folds: core/mesh/quad_quality.h.
-  {
-    std::vector<int> face_cycle(result.mesh.faces.size(), -1);
-    for (const Patch& p : result.patches)
-      std::fill_n(face_cycle.begin() + p.first_face, p.grid[0] * p.grid[1], p.cycle);
-    const std::vector<char> folded_face = folded_faces(result.mesh, face_cycle);
-    std::vector<char> folded(static_cast<size_t>(n_cycles), 0);
-    for (size_t f = 0; f < folded_face.size(); ++f)
-      if (folded_face[f] && face_cycle[f] >= 0) folded[static_cast<size_t>(face_cycle[f])] = 1;
-    for (int c = 0; c < n_cycles; ++c) {
-      if (!folded[static_cast<size_t>(c)]) continue;
-      const std::string why = "its quads fold (a scaled Jacobian <= 0, or quads facing opposite ways): the quad layout found does not fit this face";
-      if (!input.cycles.empty()) throw Unsolvable(cycle_where(c), "cycle " + std::to_string(c) + ": " + why);
-      segment_samples[static_cast<size_t>(c)].clear();
-      general[static_cast<size_t>(c)].reset();
-      unsurfaced[static_cast<size_t>(c)] = why;
-    }
-    if (std::find(folded.begin(), folded.end(), 1) != folded.end()) drop_cycles(result, segment_vertices, folded);
+  std::vector<int> face_cycle(result.mesh.faces.size(), -1);
+  for (const Patch& p : result.patches)
+    std::fill_n(face_cycle.begin() + p.first_face, p.grid[0] * p.grid[1], p.cycle);
+  const std::vector<char> folded_face = folded_faces(result.mesh, face_cycle);
+  std::vector<char> folded(static_cast<size_t>(n_cycles), 0);
+  for (size_t f = 0; f < folded_face.size(); ++f)
+    if (folded_face[f] && face_cycle[f] >= 0) folded[static_cast<size_t>(face_cycle[f])] = 1;
+  for (int c = 0; c < n_cycles; ++c) {
+    if (!folded[static_cast<size_t>(c)]) continue;
+    const std::string why = "its quads fold (a scaled Jacobian <= 0, or quads facing opposite ways): the quad layout found does not fit this face";
+    if (!input.cycles.empty()) throw Unsolvable(cycle_where(c), "cycle " + std::to_string(c) + ": " + why);
+    segment_samples[static_cast<size_t>(c)].clear();
+    general[static_cast<size_t>(c)].reset();
+    unsurfaced[static_cast<size_t>(c)] = why;
   }
+  if (std::find(folded.begin(), folded.end(), 1) != folded.end()) drop_cycles(result, segment_vertices, folded);
+}
 
+/// Stage "meshing", last step: the per-cycle reports and the mesh's own checks.
+void report(Pipeline& P) {
+  const auto& input = P.input;
+  const auto& deadline = P.deadline;
+  auto& result = P.result;
+  auto& n_cycles = P.n_cycles;
+  auto& boundary = P.boundary;
+  auto& holes = P.holes;
+  auto& general = P.general;
+  auto& unsurfaced = P.unsurfaced;
+  auto& segment_samples = P.segment_samples;
+  auto& segment_vertices = P.segment_vertices;
+  const CurveNetwork& net = P.result.network;
   int irregular = 0;
   for (int c = 0; c < n_cycles; ++c) {
     CycleReport rep;
@@ -891,8 +1084,29 @@ Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const Quadrang
   result.watertight = check.watertight;
   result.irregular_vertices = irregular;
   result.min_scaled_jacobian = quad_quality(result.mesh).min;
-  timer.done("meshing");
-  return result;
+}
+
+Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const QuadrangulateOptions& options,
+                                       const Deadline& deadline) {
+  Pipeline P(input, options, deadline);
+  prepare_cycles(P);
+  segment_cycles(P);
+  locate_segment_starts(P);
+  merge_breaks(P);
+  collect_breakpoints(P);
+  build_nodes(P);
+  build_spans(P);
+  layout_patches(P);
+  P.timer.done("segmentation");
+  assign_counts(P);
+  P.timer.done("layout");
+  sample_spans(P);
+  for (size_t pi = 0; pi < P.patches.size(); ++pi) mesh_patch(P, pi);
+  tidy_mesh(P);
+  drop_folded_cycles(P);
+  report(P);
+  P.timer.done("meshing");
+  return std::move(P.result);
 }
 
 }  // namespace
