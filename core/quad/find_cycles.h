@@ -34,7 +34,8 @@ struct FindCyclesOptions {
 /// A traced face that was not kept as a cycle, and why.
 struct LeftOutFace {
   Cycle curves;        ///< the face as traced, indexing CycleSearch::network.curves
-  std::string reason;  ///< "not simple", "turns right", "winds around", "thinner than min_width", "repeated"
+  /// "not simple", "turns right", "winds around", "thinner than min_width" or "repeated"
+  std::string reason;
 };
 
 /// The network after snapping, splitting and cycle tracing.
@@ -50,14 +51,18 @@ struct CycleSearch {
   std::vector<LeftOutFace> left_out;  ///< traced faces not kept, with the reason
 };
 
-/// Snaps nearly touching curve ends into junctions, splits curves at T-junctions, drops
-/// dangling chains, then traces the face cycles of the network (a rotation system about
-/// local normals at each junction; every curve bounds at most two cycles). A traced face is
-/// kept when its boundary turns left in total about the normals (the outer face of an open
-/// sheet turns right and is left out); a loop traced on both sides is kept once; slivers
-/// narrower than options.min_width tolerances are left out.
-/// `network.cycles` is ignored. Deterministic. Throws InvalidInput at "/curves" when the
-/// curves form no closed cycle, DeadlineExceeded when `deadline` runs out.
+/// Extends curve ends that stop short of another curve (options.max_gap), snaps nearly
+/// touching curve ends into junctions, splits curves at T- and X-junctions, drops dangling
+/// chains, then traces the faces of a rotation system (edge ends ordered about a normal at
+/// each junction; every curve bounds at most two faces). Each junction's order and normal
+/// sign is chosen by local search so that the kept faces through it are longest. A traced
+/// face is kept when it is simple, turns left in total about the normals (or by about 0 and
+/// is flat: the outer face of an open sheet turns right), does not wind round part of the
+/// network and is at least options.min_width tolerances wide; a loop traced on both sides is
+/// kept once. The rest are listed in `left_out` with the reason. Thesis 3.3 (docs/design/
+/// networks.md). Cost near-linear in the points: hashed grids, contacts on curves thinned to
+/// quarter-tolerance steps. `network.cycles` is ignored. Deterministic. Throws InvalidInput
+/// at "/curves" when the curves form no closed cycle, DeadlineExceeded when `deadline` runs out.
 CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& options,
                         const Deadline& deadline);
 
