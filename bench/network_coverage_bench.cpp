@@ -5,7 +5,10 @@
 //   t_junctions  stats.t_junctions of the response (core/mesh/mesh_checks.h)
 //   cycles, unsurfaced, quads, watertight, layout_ms (interval assignment's stage time)
 // BM_Network runs the default pipeline (CBC interval assignment); BM_NetworkGreedyIntervals
-// the same with the greedy alone, for comparison.
+// the same with the greedy alone, for comparison. BM_FindCyclesDensity/<name>/<k> times
+// find_cycles alone on the network with k - 1 points inserted into every curve segment
+// (k = 1, 10): the cost as the input grows, with counters points, cycles, left_out (traced
+// faces not kept), closed_gaps and dangling.
 // Run: build/bench/network_coverage_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -19,6 +22,7 @@
 #include "api/curves_request.h"
 #include "core/deadline.h"
 #include "core/eval/curve_coverage.h"
+#include "core/quad/find_cycles.h"
 #include "core/quad/quadrangulate.h"
 
 namespace {
@@ -64,6 +68,36 @@ void run_network(benchmark::State& state, const std::string& path, bool use_solv
   state.counters["layout_ms"] = layout_seconds * 1e3;
 }
 
+/// The network with every segment cut into k equal pieces (same curves, k x the points).
+quad::CurveNetwork denser(const quad::CurveNetwork& network, int k) {
+  quad::CurveNetwork out = network;
+  for (quad::Curve& c : out.curves) {
+    Polyline3 p;
+    for (size_t i = 0; i + 1 < c.points.size(); ++i)
+      for (int j = 0; j < k; ++j) p.push_back(c.points[i] + (c.points[i + 1] - c.points[i]) * (double(j) / k));
+    p.push_back(c.points.back());
+    c.points = std::move(p);
+  }
+  return out;
+}
+
+void run_find_cycles(benchmark::State& state, const std::string& path, int k) {
+  const quad::CurveNetwork network =
+      denser(api::parse_curves_obj(read_file(path), api::Limits{}).network, k);
+  quad::CycleSearch search;
+  for (auto _ : state) {
+    search = quad::find_cycles(network, {}, Deadline(60.0));
+    benchmark::DoNotOptimize(search.network.cycles.size());
+  }
+  double points = 0;
+  for (const quad::Curve& c : network.curves) points += static_cast<double>(c.points.size());
+  state.counters["points"] = points;
+  state.counters["cycles"] = static_cast<double>(search.network.cycles.size());
+  state.counters["left_out"] = static_cast<double>(search.left_out.size());
+  state.counters["closed_gaps"] = search.closed_gaps;
+  state.counters["dangling"] = search.dropped_dangling;
+}
+
 const int registered = [] {
   for (const std::string& path : network_files()) {
     const std::string name = std::filesystem::path(path).stem().string();
@@ -75,6 +109,11 @@ const int registered = [] {
                                  [path](benchmark::State& s) { run_network(s, path, false); })
         ->Unit(benchmark::kMillisecond)
         ->Iterations(3);
+    for (int k : {1, 10})
+      benchmark::RegisterBenchmark(("BM_FindCyclesDensity/" + name + "/" + std::to_string(k)).c_str(),
+                                   [path, k](benchmark::State& s) { run_find_cycles(s, path, k); })
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(2);
   }
   return 0;
 }();
