@@ -3,6 +3,9 @@
 #include "core/deadline.h"
 #include "core/quad/curve_network.h"
 
+#include <string>
+#include <vector>
+
 namespace sketchlift::quad {
 
 /// Tuning of cycle finding. Defaults are ours: the thesis only says the network's
@@ -21,6 +24,18 @@ struct FindCyclesOptions {
   /// joined at their contacts and bound slivers between them; on the shared car, boat and
   /// spaceship networks those measure 0.15-0.97 tolerances, real faces >= 1.02. Ours.
   double min_width = 1.0;
+  /// A curve end that meets nothing within the snap tolerance is extended by a straight
+  /// piece to the closest curve point ahead of it within this many tolerances (a stroke that
+  /// stops short of the curve it was drawn to; 0 or <= 1: off). On the shared spaceship
+  /// network such gaps measure 1-4 tolerances. Ours.
+  double max_gap = 4.0;
+};
+
+/// A traced face that was not kept as a cycle, and why.
+struct LeftOutFace {
+  Cycle curves;        ///< the face as traced, indexing CycleSearch::network.curves
+  /// "not simple", "turns right", "winds around", "thinner than min_width" or "repeated"
+  std::string reason;
 };
 
 /// The network after snapping, splitting and cycle tracing.
@@ -31,17 +46,23 @@ struct CycleSearch {
   CurveNetwork network;
   int snapped_endpoints = 0;  ///< curve ends moved onto a junction they nearly touched
   int dropped_dangling = 0;   ///< curves removed because they lead to an open end
+  int closed_gaps = 0;        ///< curve ends extended onto a curve they stopped short of
   int dropped_thin = 0;       ///< faces left out as narrower than options.min_width
+  std::vector<LeftOutFace> left_out;  ///< traced faces not kept, with the reason
 };
 
-/// Snaps nearly touching curve ends into junctions, splits curves at T-junctions, drops
-/// dangling chains, then traces the face cycles of the network (a rotation system about
-/// local normals at each junction; every curve bounds at most two cycles). A traced face is
-/// kept when its boundary turns left in total about the normals (the outer face of an open
-/// sheet turns right and is left out); a loop traced on both sides is kept once; slivers
-/// narrower than options.min_width tolerances are left out.
-/// `network.cycles` is ignored. Deterministic. Throws InvalidInput at "/curves" when the
-/// curves form no closed cycle, DeadlineExceeded when `deadline` runs out.
+/// Extends curve ends that stop short of another curve (options.max_gap), snaps nearly
+/// touching curve ends into junctions, splits curves at T- and X-junctions, drops dangling
+/// chains, then traces the faces of a rotation system (edge ends ordered about a normal at
+/// each junction; every curve bounds at most two faces). Each junction's order and normal
+/// sign is chosen by local search so that the kept faces through it are longest. A traced
+/// face is kept when it is simple, turns left in total about the normals (or by about 0 and
+/// is flat: the outer face of an open sheet turns right), does not wind round part of the
+/// network and is at least options.min_width tolerances wide; a loop traced on both sides is
+/// kept once. The rest are listed in `left_out` with the reason. Thesis 3.3 (docs/design/
+/// networks.md). Cost near-linear in the points: hashed grids, contacts on curves thinned to
+/// quarter-tolerance steps. `network.cycles` is ignored. Deterministic. Throws InvalidInput
+/// at "/curves" when the curves form no closed cycle, DeadlineExceeded when `deadline` runs out.
 CycleSearch find_cycles(const CurveNetwork& network, const FindCyclesOptions& options,
                         const Deadline& deadline);
 
