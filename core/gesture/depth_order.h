@@ -23,12 +23,28 @@ struct DepthOrderOptions {
   /// T-junctions whose stem or bar lies farther than this many joint radii (+ epsilon)
   /// from every bone are not used. Ours.
   double max_bone_distance = 2.0;
+  /// Eq. 5.8's radii are scaled by this for disjoint bones: 1 puts the occluded part's near
+  /// surface behind the occluder's far surface (thesis), 0 orders the bone points only.
+  /// Ours: on the ground-truth drawings the occluded and occluding parts overlap in depth
+  /// (an arm held against the body), and the ground truth violates most orders with the
+  /// full radii but few with none.
+  double disjoint_radii = 0.0;
+  /// A T-junction is not used when the outline of a bone sharing no joint with the chosen
+  /// one passes within this many epsilon as near a probe (the part is ambiguous, e.g.
+  /// mirror limbs overlapping in a side view). Ours.
+  double ambiguity = 0.5;
 };
 
 /// Per T-junction of `junctions` whose stem and bar are both near embedded bones:
-///  - the same bone: intra-part, z(stem-side end joint) >= z(other end joint) (5.7);
+///  - the same bone: intra-part, z(stem-side end joint) >= z(bar-side end joint) (5.7);
 ///  - bones sharing a joint: z_back(t) >= z_front(u) at the nearest bone points;
-///  - disjoint bones: eq. 5.8, z_back(t) - R_back >= z_front(u) + R_front.
+///  - disjoint bones: eq. 5.8, z_back(t) - k R_back >= z_front(u) + k R_front
+///    (k = options.disjoint_radii).
+/// The stem's part is the bone whose outline (the capsule of its interpolated radii) passes
+/// nearest a point 2 epsilon back along the stem; the bar's part is, of the other bones
+/// whose capsule contains a point just past the bar, the one whose outline passes nearest
+/// (the stem's own bone when none: intra-part). Ours: the thesis does not say how a
+/// contour is tied to a part; the nearest bone often belongs to the occluder.
 /// `embedding` and `radius` are per node (drawing units); epsilon as in contour_samples.
 std::vector<DepthOrder> depth_orders(const sketch::Junctions& junctions, const Drawing& drawing,
                                      const GestureSkeleton& skeleton,
