@@ -152,6 +152,7 @@ void BM_Canvas(benchmark::State& state, const std::string& file, const std::stri
   state.counters["seg_ms"] = c.times.segmentation_ms;
   state.counters["skel_ms"] = c.times.curve_skeleton_ms;
   state.counters["surf_ms"] = c.times.surfacing_ms;
+  state.counters["qp_iterations"] = c.rings.solver_iterations;
   state.counters["bones"] = skeleton.bone_count();
   state.counters["vertices"] = static_cast<double>(c.mesh.mesh.vertices.size());
   state.counters["peak_mb"] = peak_rss_kb() / 1024.0;

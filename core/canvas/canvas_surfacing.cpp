@@ -9,6 +9,7 @@
 
 #include "core/deadline.h"
 #include "core/errors.h"
+#include "core/solve/sparse_interior_point.h"
 #include "core/solve/quadratic_program.h"
 
 namespace sketchlift::canvas {
@@ -221,13 +222,13 @@ double violation(const RangeConstraint& c, const Eigen::VectorXd& x) {
 }
 
 /// The QP with every range constraint, by constraint generation: solve with the working
-/// set (first none: the direct KKT solve), add every range the answer violates, repeat.
+/// set (first none), add every range the answer violates or nearly reaches, repeat.
 /// The answer of a relaxation that satisfies all the left-out constraints is optimal for
 /// the full program, so the result is the full program's optimum; only the binding ranges
-/// ever reach Ipopt. Ours (the thesis hands all of them to its QP package).
+/// ever reach the interior-point solver. Ours (the thesis hands all of them to its QP package).
 solve::QpSolution solve_with_ranges(const solve::QpBuilder& base, const std::vector<RangeConstraint>& ranges,
-                                    const Eigen::VectorXd& initial, int max_rounds, const Deadline* deadline,
-                                    SurfacedRings& out) {
+                                    const Eigen::VectorXd& initial, const SurfacingOptions& o,
+                                    const Deadline* deadline, SurfacedRings& out) {
   // A range joins the working set once the answer comes within a quarter of its width of
   // a bound, so that one interior-point round usually settles all of them.
   std::vector<bool> working(ranges.size(), false);
@@ -236,9 +237,14 @@ solve::QpSolution solve_with_ranges(const solve::QpBuilder& base, const std::vec
     const solve::QuadraticProgram program = qp.build();
     out.variables = program.variables();
     out.equalities = static_cast<int>(program.equality_rhs.size());
-    solve::QpOptions qo;
-    qo.tolerance = 1e-6;
-    const solve::QpSolution sol = solve::solve_qp(program, qo, deadline, &initial);
+    solve::QpSolution sol;
+    if (o.solver == SurfacingOptions::Solver::sparse_interior_point) {
+      sol = solve::solve_qp_sparse_interior_point(program, {}, deadline);
+    } else {
+      solve::QpOptions qo;
+      qo.tolerance = 1e-6;
+      sol = solve::solve_qp(program, qo, deadline, &initial);
+    }
     out.solver_iterations += std::max(1, sol.iterations);
     out.solver_rounds = round + 1;
     int added = 0;
@@ -249,10 +255,7 @@ solve::QpSolution solve_with_ranges(const solve::QpBuilder& base, const std::vec
         ++added;
       }
     out.active_ranges += added;
-    if (added == 0 || round >= max_rounds) {
-      out.max_range_violation = 0;
-      for (const RangeConstraint& c : ranges)
-        out.max_range_violation = std::max(out.max_range_violation, violation(c, sol.x));
+    if (added == 0 || round >= o.range_rounds) {
       return sol;
     }
   }
@@ -328,7 +331,10 @@ SurfacedRings surface_rings(const CurveSkeleton& curve, const CanvasConnectivity
   SurfacedRings out;
   out.inequalities = static_cast<int>(ranges.size());
   const auto start = std::chrono::steady_clock::now();
-  const solve::QpSolution sol = solve_with_ranges(qp, ranges, initial, o.range_rounds, deadline, out);
+  const solve::QpSolution sol = solve_with_ranges(qp, ranges, initial, o, deadline, out);
+  out.objective = sol.objective;
+  for (const RangeConstraint& c : ranges)
+    out.max_range_violation = std::max(out.max_range_violation, violation(c, sol.x));
   out.solver_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   std::vector<Vec3> solved(static_cast<std::size_t>(n_traj) * ring);

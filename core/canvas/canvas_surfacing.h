@@ -26,9 +26,13 @@ struct SurfacingOptions {
   double anchor_weight = 1e-2;
   /// Each slope range is at least +- this fraction of the profile step wide. Ours.
   double range_opening = 0.1;
-  /// Constraint-generation rounds with the interior-point solver after the first direct
-  /// solve; ranges still violated after them are reported (SurfacedRings::
-  /// max_range_violation). Ours.
+  /// How the QP is solved: Mehrotra's method over one pre-analysed sparse LDLT (core/solve/
+  /// sparse_interior_point.h), or constraint generation with Ipopt. Both reach the same
+  /// optimum. Ours.
+  enum class Solver { sparse_interior_point, ipopt };
+  Solver solver = Solver::sparse_interior_point;
+  /// Constraint-generation rounds after the first solve (without ranges); ranges still
+  /// violated after them are reported (SurfacedRings::max_range_violation). Ours.
   int range_rounds = 1;
   int smoothing_iterations = 3;      ///< Laplacian passes after the QP. Ours.
   double smoothing_step = 0.5;       ///< lambda of each pass. Ours.
@@ -44,6 +48,7 @@ struct SurfacedRings {
   int active_ranges = 0;         ///< of those, handed to the solver (constraint generation)
   int solver_rounds = 0;         ///< QP solves
   int solver_iterations = 0;     ///< interior-point iterations over all rounds (1 per direct solve)
+  double objective = 0.0;        ///< of the QP at its solution (before smoothing)
   double max_range_violation = 0.0;
   double solver_ms = 0.0;
 };
@@ -53,8 +58,8 @@ struct SurfacedRings {
 /// parts and across both-sided fused joints, Ed (4.8) across one-sided fused joints,
 /// conformity equalities at the two silhouette vertices (0 and ring_vertices / 2), and the
 /// profile-slope inequalities (by constraint generation: only the ranges a solve violates
-/// join the next one); solved by core/solve (Ipopt); then Laplacian smoothing that
-/// holds contour vertices weakly. Throws Unsolvable, DeadlineExceeded.
+/// or nearly reaches join the next one); solved by core/solve (options.solver); then
+/// Laplacian smoothing that holds contour vertices weakly. Throws Unsolvable, DeadlineExceeded.
 SurfacedRings surface_rings(const CurveSkeleton& curve, const CanvasConnectivity& connectivity,
                             const Skeleton& skeleton, const SurfacingOptions& options = {},
                             const Deadline* deadline = nullptr);

@@ -117,6 +117,29 @@ TEST(BuildCanvas, SameInputSameCanvas) {
   EXPECT_EQ(a.mesh.mesh.faces, b.mesh.mesh.faces);
 }
 
+TEST(BuildCanvas, SparseInteriorPointAndIpoptReachTheSameSurface) {
+  // The surfacing QP (with slope ranges handed to the solver, rounds until none is violated)
+  // solved both ways reaches the same surface. Ipopt relaxes every bound by 1e-8 of its size
+  // (bound_relax_factor) and so ends about 2e-6 outside some of these nearly parallel
+  // ranges, whose multipliers are large: its objective is lower by a few 1e-4 of itself,
+  // while the sparse solver's answer violates nothing.
+  const testing::Scene scene = testing::arm_across_body();
+  CanvasOptions sparse, ipopt;
+  sparse.surfacing.range_rounds = ipopt.surfacing.range_rounds = 8;
+  ipopt.surfacing.solver = SurfacingOptions::Solver::ipopt;
+  const Canvas a = build(scene, sparse), b = build(scene, ipopt);
+  ASSERT_GT(a.rings.active_ranges, 0);
+  EXPECT_EQ(a.rings.active_ranges, b.rings.active_ranges);
+  EXPECT_NEAR(a.rings.objective, b.rings.objective, 1e-3 * std::abs(b.rings.objective));
+  EXPECT_LT(a.rings.max_range_violation, 1e-8);
+  EXPECT_LT(b.rings.max_range_violation, 1e-5);
+  ASSERT_EQ(a.rings.vertices.size(), b.rings.vertices.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < a.rings.vertices.size(); ++i)
+    worst = std::max(worst, (a.rings.vertices[i] - b.rings.vertices[i]).norm());
+  EXPECT_LT(worst, 1e-2);  // pixels, on parts about 30 wide
+}
+
 TEST(BuildCanvas, BadOptionsAndDeadline) {
   const testing::Scene scene = testing::straight_arm();
   CanvasOptions o;

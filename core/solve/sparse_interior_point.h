@@ -1,0 +1,41 @@
+// core/solve/sparse_interior_point.h — Mehrotra's predictor-corrector interior-point method
+// for convex QPs, over one sparse LDLT pattern that is analysed once (thesis 4.4.3's
+// surfacing QP: ~24k variables, ~12k profile-slope ranges, a few of them binding).
+#pragma once
+#include "core/solve/quadratic_program.h"
+
+namespace sketchlift::solve {
+
+struct SparseInteriorPointOptions {
+  /// Converged when the primal residual (relative to the largest right-hand side) and the
+  /// mean complementarity are below `tolerance` and the dual residual (relative to the
+  /// largest gradient entry) below `dual_tolerance`.
+  double tolerance = 1e-9;
+  double dual_tolerance = 1e-7;
+  /// Iterations before the program is handed to solve_qp (Ipopt), started at the last iterate.
+  int max_iterations = 60;
+  /// Quasi-definite regularisation of the reduced KKT matrix (primal +delta, dual -delta,
+  /// relative to the largest Hessian entry), removed again by iterative refinement; it
+  /// makes LDLT without pivoting stable for any ordering.
+  double regularization = 1e-10;
+  int refinement_steps = 1;
+  double step_fraction = 0.99;  ///< of the longest step that keeps slacks and multipliers positive
+};
+
+/// Solves `qp` (the same program as solve_qp) by Mehrotra's predictor-corrector method.
+/// Each range row lo <= c.x <= hi (inequalities and finite variable bounds) gets a slack and
+/// a multiplier per finite side; these are eliminated, leaving the reduced KKT system
+/// [H + C'DC  E'; E  0] (D diagonal, > 0) whose pattern is H's plus C'C's: its fill-reducing
+/// ordering and symbolic factorisation are computed once, and every iteration costs one
+/// numeric LDLT and two solves. The interior-point iteration count does not depend on how
+/// many ranges bind, and nearly parallel ranges (degenerate, as where two neighbours' slope
+/// ranges meet at a vertex's ideal position) do not trouble it. Ours (the thesis hands its
+/// QPs to a QP package). Falls back to solve_qp when it does not converge. Checks `deadline`
+/// every iteration. Throws Unsolvable (infeasible ranges, solver failure), DeadlineExceeded.
+/// \pre qp.hessian positive semidefinite; the equality rows linearly independent.
+QpSolution solve_qp_sparse_interior_point(const QuadraticProgram& qp,
+                                          const SparseInteriorPointOptions& options = {},
+                                          const Deadline* deadline = nullptr,
+                                          const Eigen::VectorXd* initial = nullptr);
+
+}  // namespace sketchlift::solve
