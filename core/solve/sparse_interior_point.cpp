@@ -223,7 +223,7 @@ void advance(Iterate& v, const Step& d, double a_primal, double a_dual) {
 
 /// Start: x solves the program without ranges (or is `initial`).
 Iterate starting_point(const QuadraticProgram& qp, const Ranges& rg, ReducedKkt& kkt, const Vector* initial,
-                       int refinement) {
+                       int refinement, double z0) {
   const Eigen::Index n = qp.variables(), me = qp.equality.rows(), m = rg.rows.rows();
   Iterate v;
   v.x = Vector::Zero(n);
@@ -237,16 +237,15 @@ Iterate starting_point(const QuadraticProgram& qp, const Ranges& rg, ReducedKkt&
     const Vector y = kkt.solve(rhs, refinement);
     if (y.allFinite()) v.x = y.head(n), v.nu = y.tail(me);
   }
-  // Slacks: of a two-sided range, the true ones clamped to [0.1, 0.9] of its width, so that
-  // they add up to the width; of a one-sided one, the true one but at least 1. Multipliers 1.
+  // Slacks: of a two-sided range, half its width each (they add up to the width); of a
+  // one-sided one, the true one but at least 1. Multipliers z0.
   const Vector cx = rg.rows * v.x;
   v.s_lo = Vector::Zero(m), v.s_hi = Vector::Zero(m);
-  v.z_lo = rg.has_lo, v.z_hi = rg.has_hi;
+  v.z_lo = z0 * rg.has_lo, v.z_hi = z0 * rg.has_hi;
   for (Eigen::Index i = 0; i < m; ++i) {
     if (rg.has_lo[i] && rg.has_hi[i]) {
       const double width = std::max(rg.hi[i] - rg.lo[i], 1e-12);
-      v.s_lo[i] = std::clamp(cx[i] - rg.lo[i], 0.1 * width, 0.9 * width);
-      v.s_hi[i] = width - v.s_lo[i];
+      v.s_lo[i] = v.s_hi[i] = 0.5 * width;
     } else if (rg.has_lo[i]) {
       v.s_lo[i] = std::max(cx[i] - rg.lo[i], 1.0);
     } else {
@@ -267,7 +266,8 @@ QpSolution solve_qp_sparse_interior_point(const QuadraticProgram& qp, const Spar
   const double h_scale =
       qp.hessian.nonZeros() > 0 ? std::max(1.0, qp.hessian.coeffs().cwiseAbs().maxCoeff()) : 1.0;
   ReducedKkt kkt(qp, rg.rows, o.regularization * h_scale);
-  Iterate v = starting_point(qp, rg, kkt, initial, o.refinement_steps);
+  Iterate v = starting_point(qp, rg, kkt, initial, o.refinement_steps,
+                             o.initial_multiplier * std::max(1.0, qp.gradient.lpNorm<Eigen::Infinity>()));
   const double pairs = rg.has_lo.sum() + rg.has_hi.sum();
   const double dual_scale = std::max(1.0, qp.gradient.lpNorm<Eigen::Infinity>());
   double primal_scale = 1.0;
@@ -294,7 +294,7 @@ QpSolution solve_qp_sparse_interior_point(const QuadraticProgram& qp, const Spar
     if (!kkt.factor(d)) break;
     // Predictor (affine scaling), then Mehrotra's centring and second-order corrector.
     const Vector c_lo = v.s_lo.cwiseProduct(v.z_lo), c_hi = v.s_hi.cwiseProduct(v.z_hi);
-    const Step aff = newton_step(qp, rg, kkt, v, r, c_lo, c_hi, o.refinement_steps);
+    const Step aff = newton_step(qp, rg, kkt, v, r, c_lo, c_hi, 0);
     const auto [p_aff, d_aff] = max_steps(v, aff, rg);
     const double a_aff = std::min(p_aff, d_aff);
     Iterate trial = v;

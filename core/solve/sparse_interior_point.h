@@ -19,6 +19,10 @@ struct SparseInteriorPointOptions {
   /// makes LDLT without pivoting stable for any ordering.
   double regularization = 1e-10;
   int refinement_steps = 1;
+  /// Every multiplier starts at this times the largest gradient entry (slacks start in the
+  /// middle of their ranges). Binding ranges of the surfacing QP carry multipliers of that
+  /// order; starting at 1 took 35-80 iterations instead of 25-35 there.
+  double initial_multiplier = 100.0;
   double step_fraction = 0.99;  ///< of the longest step that keeps slacks and multipliers positive
 };
 

@@ -58,7 +58,10 @@ TEST(SparseInteriorPoint, RandomBoxQpsMatchProjectedDiagonalSolution) {
       expected[i] = std::clamp(target, -1.0, 1.0);
     }
     const QpSolution s = solve_qp_sparse_interior_point(b.build());
-    EXPECT_LT((s.x - expected).lpNorm<Eigen::Infinity>(), 1e-6);
+    // Where a target lies just outside its bound the multiplier z is small, and the
+    // converged complementarity s z <= 1e-9 leaves x up to 1e-9 / z inside the bound.
+    EXPECT_LT((s.x - expected).lpNorm<Eigen::Infinity>(), 1e-5);
+    EXPECT_EQ(s.max_violation, 0.0);
   }
 }
 
