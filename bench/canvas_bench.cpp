@@ -5,7 +5,8 @@
 // posed, skinned true mesh: silhouette IoU in the input view and after 30, 60 and 90 degree
 // turns about the vertical, and Chamfer distance (fraction of the true mesh's bbox
 // diagonal); beside a baseline of constant-radius capsules around the bones. Counters also
-// give the time of each stage (ms) and the process's peak resident memory (MB).
+// give the time of each stage (ms) and the process's peak resident memory (MB). The
+// CanvasSymmetric rows ask for options.symmetric with the left and right limbs paired.
 // Run: build/bench/canvas_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -114,7 +115,22 @@ long peak_rss_kb() {
   return u.ru_maxrss;
 }
 
-void BM_Canvas(benchmark::State& state, const std::string& file, const std::string& pose_name) {
+/// options.symmetric: the character's left and right arm and leg joints, pairwise.
+std::vector<std::pair<int, int>> limb_pairs(const rig::JointRoles& r, const canvas::Skeleton& s,
+                                            const rig::Rig& rig) {
+  std::vector<std::pair<int, int>> out;
+  auto index = [&](int rig_joint) {
+    for (int j = 0; j < s.joint_count(); ++j)
+      if (s.names[j] == rig.joints[rig_joint].name) return j;
+    return -1;
+  };
+  for (const auto& [a, b] : {std::pair{&r.left_arm, &r.right_arm}, std::pair{&r.left_leg, &r.right_leg}})
+    for (std::size_t i = 0; i < std::min(a->joints.size(), b->joints.size()); ++i)
+      out.push_back({index(a->joints[i]), index(b->joints[i])});
+  return out;
+}
+
+void BM_Canvas(benchmark::State& state, const std::string& file, const std::string& pose_name, bool symmetric) {
   const rig::Rig rig = bench::shared_rig(file);
   const rig::JointRoles roles = rig::find_joint_roles(rig);
   contour::CharacterDrawingOptions o;
@@ -128,6 +144,7 @@ void BM_Canvas(benchmark::State& state, const std::string& file, const std::stri
   const Drawing drawing = api::read_svg(render.svg, {}, api::Limits{});
   const canvas::Skeleton skeleton = skeleton_of(rig, cd.joints);
   canvas::CanvasOptions options;
+  if (symmetric) options.symmetric = limb_pairs(roles, skeleton, rig);
   canvas::Canvas c;
   for (auto _ : state) {
     c = canvas::build_canvas(drawing, skeleton, options, Deadline(60));
@@ -159,12 +176,14 @@ void BM_Canvas(benchmark::State& state, const std::string& file, const std::stri
 }
 
 const bool registered = [] {
-  for (const char* file : {"RiggedFigure.glb", "CesiumMan.glb"})
-    for (const std::string& pose : rig::pose_library_names())
-      benchmark::RegisterBenchmark((std::string("Canvas/") + file + "/" + pose).c_str(),
-                                   [file, pose](benchmark::State& s) { BM_Canvas(s, file, pose); })
-          ->Unit(benchmark::kMillisecond)
-          ->Iterations(1);
+  for (const bool symmetric : {false, true})
+    for (const char* file : {"RiggedFigure.glb", "CesiumMan.glb"})
+      for (const std::string& pose : rig::pose_library_names())
+        benchmark::RegisterBenchmark(
+            (std::string(symmetric ? "CanvasSymmetric/" : "Canvas/") + file + "/" + pose).c_str(),
+            [file, pose, symmetric](benchmark::State& s) { BM_Canvas(s, file, pose, symmetric); })
+            ->Unit(benchmark::kMillisecond)
+            ->Iterations(1);
   return true;
 }();
 

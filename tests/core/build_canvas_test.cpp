@@ -127,7 +127,9 @@ TEST(BuildCanvas, SparseInteriorPointAndIpoptReachTheSameSurface) {
   CanvasOptions sparse, ipopt;
   sparse.surfacing.range_rounds = ipopt.surfacing.range_rounds = 8;
   ipopt.surfacing.solver = SurfacingOptions::Solver::ipopt;
-  const Canvas a = build(scene, sparse), b = build(scene, ipopt);
+  const Skeleton skeleton = make_skeleton(scene.joints);
+  const Canvas a = build_canvas(scene.drawing, skeleton, sparse, Deadline(600));
+  const Canvas b = build_canvas(scene.drawing, skeleton, ipopt, Deadline(600));
   ASSERT_GT(a.rings.active_ranges, 0);
   EXPECT_EQ(a.rings.active_ranges, b.rings.active_ranges);
   EXPECT_NEAR(a.rings.objective, b.rings.objective, 1e-3 * std::abs(b.rings.objective));
