@@ -4,6 +4,7 @@ sketchlift_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/core sketchlift_core)
 sketchlift_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/api sketchlift_api)
 if(TARGET sketchlift_server)
   sketchlift_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/server sketchlift_server)
+  add_subdirectory(fuzz)
 endif()
 
 # The spec lints clean, and real responses of the running server match it.
