@@ -444,6 +444,8 @@ void App::Impl::serve_endpoint(const Endpoint& endpoint, const std::string& body
       throw Overloaded(draining ? "the server is shutting down; retry on another instance"
                                 : "every solver slot is busy and the wait queue is full; retry later");
     }
+    // Whatever the outcome, the solve's working set is freed before the next request.
+    HttpServer::release_memory_after_response();
     api::Encoded out = endpoint(body, req.get_header_value("Content-Type"), context);
     res.status = 200;
     res.set_content(std::move(out.body), out.content_type);

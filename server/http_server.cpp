@@ -1,6 +1,7 @@
 #include "server/http_server.h"
 
 #include <fcntl.h>
+#include <malloc.h>
 #include <netdb.h>
 #include <poll.h>
 #include <sys/epoll.h>
@@ -30,6 +31,7 @@ constexpr std::size_t kMaxHeaderBlock = 64 * 1024;
 constexpr std::size_t kReadChunk = 64 * 1024;
 
 thread_local bool t_close_after_response = false;
+thread_local bool t_release_memory_after_response = false;
 
 /// The accept loop runs each job at once: our process_and_close_socket only hands the
 /// socket to the epoll thread.
@@ -360,6 +362,10 @@ void HttpServer::Impl::serve(const ConnectionPtr& c) {
     BufferedStream stream(*c, options);
     bool closed = false;
     const bool ok = server.serve_request(stream, last, closed);
+    if (t_release_memory_after_response) {
+      t_release_memory_after_response = false;
+      ::malloc_trim(0);
+    }
     if (!ok || closed || last || t_close_after_response) {
       close_socket(c->fd);
       --open;
@@ -398,6 +404,8 @@ HttpServer::~HttpServer() = default;
 void HttpServer::finish_connections() { impl_->finish(); }
 
 void HttpServer::close_after_response() { t_close_after_response = true; }
+
+void HttpServer::release_memory_after_response() { t_release_memory_after_response = true; }
 
 void HttpServer::set_listen_backlog(int backlog) {
   if (svr_sock_ != INVALID_SOCKET) ::listen(svr_sock_, backlog);

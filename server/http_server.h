@@ -50,6 +50,11 @@ class HttpServer : public httplib::Server {
   /// the response being written. httplib sends "Connection: close" but keeps reading.
   static void close_after_response();
 
+  /// Call from a handler (on the worker thread): once the response is written and freed,
+  /// hand the heap's free pages back to the OS (glibc malloc_trim), so that a large solve's
+  /// working set does not stay resident after it ended.
+  static void release_memory_after_response();
+
   /// After bind: lets `backlog` connections wait for accept() (httplib listens with 5, so
   /// a burst of connects overflows the queue and each dropped SYN waits >= 1 s to retry).
   void set_listen_backlog(int backlog);

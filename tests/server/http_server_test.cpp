@@ -5,6 +5,9 @@
 #include <poll.h>
 
 #include <atomic>
+#include <cstring>
+#include <fstream>
+#include <memory>
 #include <chrono>
 #include <regex>
 #include <vector>
@@ -211,6 +214,55 @@ TEST(HttpServerTest, ConnectionCapShedsTheIdleConnectionFirst) {
   EXPECT_EQ(statuses(read_some(partial, 500ms, partial_closed)), std::vector<std::string>{"200"});
   ::close(idle);
   ::close(partial);
+}
+
+/// Resident set size of this process in bytes (/proc/self/statm).
+std::size_t resident_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::size_t pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return resident * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+}
+
+// A solve's freed working set goes back to the OS once its answer is written: the endpoint
+// below allocates 64 MiB in 4 KiB blocks (heap memory, not mmap), keeps one small block
+// alive above them (so the heap top cannot simply shrink) and frees the rest. Without
+// malloc_trim all of it stayed resident (measured: 9 MiB before, 265 MiB after a 256 MiB
+// run); the test asserts that under 16 MiB stay.
+TEST(HttpServerTest, FreedSolveMemoryIsReturnedAfterTheResponse) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer has its own allocator";
+#else
+  static std::vector<std::unique_ptr<char[]>> pinned;
+  std::size_t during = 0;
+  EndpointTable t;
+  t["/v1/big"] = [&](std::string_view, std::string_view, const api::RequestContext&) {
+    std::vector<std::unique_ptr<char[]>> blocks;
+    for (std::size_t i = 0; i < (64u << 20) / 4096; ++i) {
+      blocks.emplace_back(new char[4096]);
+      std::memset(blocks.back().get(), 1, 4096);
+    }
+    pinned.emplace_back(new char[64]);
+    during = resident_bytes();
+    return api::Encoded{"{}", "application/json"};
+  };
+  TestServer server(test_settings(), t);
+  auto c = server.client();
+  const std::size_t before = resident_bytes();
+  auto r = c.Post("/v1/big", "{}", "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_GT(during, before + (48u << 20));
+  // The worker trims after writing; give it a moment past the client's read.
+  std::size_t after = resident_bytes();
+  for (int i = 0; i < 50 && after > before + (16u << 20); ++i) {
+    std::this_thread::sleep_for(20ms);
+    after = resident_bytes();
+  }
+  EXPECT_LT(after, before + (16u << 20))
+      << "resident before " << (before >> 20) << " MiB, during " << (during >> 20) << " MiB, after "
+      << (after >> 20) << " MiB";
+#endif
 }
 
 }  // namespace
