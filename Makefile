@@ -1,17 +1,23 @@
 # The two commands of the README. Both install what is missing, configure and build.
 #   make run    serve on $(HOST):$(PORT)
 #   make test   run every test (unit, API, in-process HTTP, end-to-end)
+#   make test-sanitize   the tests again, built with clang, ASan and UBSan (build-asan/)
+#   make fuzz            every libFuzzer target for FUZZ_SECONDS each (build-asan/)
 HOST ?= 127.0.0.1
 PORT ?= 8080
 BUILD_DIR ?= build
 BUILD_TYPE ?= RelWithDebInfo
 JOBS ?= $(shell nproc)
+SANITIZE_DIR ?= build-asan
+FUZZ_SECONDS ?= 60
+# The sanitizer pass skips the end-to-end tests that start whole servers or clones.
+SANITIZE_EXCLUDE ?= standalone_clone|nginx_front|openapi_contract|openapi_lint|k8s_manifests
 # ccache hashes paths relative to the source root, and not the working directory, so a
 # second checkout below it (the standalone-clone test) reuses the objects of this one.
 export CCACHE_BASEDIR ?= $(CURDIR)
 export CCACHE_NOHASHDIR ?= 1
 
-.PHONY: all deps configure build run test bench clean
+.PHONY: all deps configure build run test test-sanitize fuzz bench clean
 
 all: build
 
@@ -32,8 +38,22 @@ run: build
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --timeout 600
 
+$(SANITIZE_DIR)/build.ninja: deps CMakeLists.txt
+	cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DCMAKE_CXX_COMPILER=clang++ \
+	  -DSKETCHLIFT_SANITIZE=ON -DSKETCHLIFT_FUZZ=ON -DSKETCHLIFT_BUILD_BENCH=OFF
+
+test-sanitize: $(SANITIZE_DIR)/build.ninja
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) --timeout 1800 -E '$(SANITIZE_EXCLUDE)'
+
+fuzz: $(SANITIZE_DIR)/build.ninja
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	./tests/fuzz/run_fuzzers.sh $(SANITIZE_DIR) $(FUZZ_SECONDS)
+
 bench: build
 	./$(BUILD_DIR)/bench/run_benchmarks.sh $(BUILD_DIR)
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)
