@@ -34,7 +34,8 @@ json parse_body(std::string_view body) {
 
 void only_keys(const json& object, const std::string& pointer,
                std::initializer_list<const char*> accepted) {
-  for (const auto& [key, value] : object.items()) {
+  for (const auto& item : object.items()) {
+    const std::string& key = item.key();
     if (std::any_of(accepted.begin(), accepted.end(), [&](const char* a) { return key == a; }))
       continue;
     std::string list;
