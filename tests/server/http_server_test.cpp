@@ -217,7 +217,7 @@ TEST(HttpServerTest, ConnectionCapShedsTheIdleConnectionFirst) {
 }
 
 /// Resident set size of this process in bytes (/proc/self/statm).
-std::size_t resident_bytes() {
+[[maybe_unused]] std::size_t resident_bytes() {
   std::ifstream statm("/proc/self/statm");
   std::size_t pages = 0, resident = 0;
   statm >> pages >> resident;
@@ -230,7 +230,12 @@ std::size_t resident_bytes() {
 // malloc_trim all of it stayed resident (measured: 9 MiB before, 265 MiB after a 256 MiB
 // run); the test asserts that under 16 MiB stay.
 TEST(HttpServerTest, FreedSolveMemoryIsReturnedAfterTheResponse) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SKETCHLIFT_ASAN 1  // clang
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(SKETCHLIFT_ASAN)  // gcc, clang
   GTEST_SKIP() << "AddressSanitizer has its own allocator";
 #else
   static std::vector<std::unique_ptr<char[]>> pinned;
