@@ -4,22 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/core/rig_fixtures.h"
+
 namespace sketchlift::gesture {
 namespace {
-
-/// j0 -> j1 -> j2 -> j3, unit bones along x, no meshes (only the tree matters here).
-rig::Rig chain() {
-  rig::Rig rig;
-  for (int j = 0; j < 4; ++j) {
-    rig::Joint joint;
-    joint.name = "j" + std::to_string(j);
-    joint.parent = j - 1;
-    if (j > 0) joint.rest.translation = Vec3(1, 0, 0);
-    rig.joints.push_back(joint);
-    rig.inverse_bind.push_back(Eigen::Matrix4d::Identity());
-  }
-  return rig;
-}
 
 double coefficient(const DepthOrder& o, int node) {
   for (auto [n, c] : o.terms)
@@ -31,7 +19,7 @@ double coefficient(const DepthOrder& o, int node) {
 /// "arm" bone 2-3 is horizontal at y = 100 (radius 15: top outline at y = 85). The torso's
 /// right outline (the stem) ends on the arm's top outline (the bar): the arm is in front.
 struct TorsoAndArm {
-  rig::Rig rig = chain();
+  rig::Rig rig = testing::unit_chain(4);
   GestureSkeleton skeleton = gesture_skeleton(rig);
   std::vector<Vec2> embedding{Vec2(100, 0), Vec2(100, 200), Vec2(20, 100), Vec2(180, 100)};
   std::vector<double> radius{40, 40, 15, 15};

@@ -5,26 +5,13 @@
 
 #include "core/contour/view.h"
 #include "core/gesture/gesture_skeleton.h"
+#include "tests/core/rig_fixtures.h"
 
 namespace sketchlift::gesture {
 namespace {
 
-/// root (0,0,0) -> elbow (1,0,0) -> tip (2,0,0), no meshes.
-rig::Rig chain() {
-  rig::Rig rig;
-  for (int j = 0; j < 3; ++j) {
-    rig::Joint joint;
-    joint.name = "j" + std::to_string(j);
-    joint.parent = j - 1;
-    if (j > 0) joint.rest.translation = Vec3(1, 0, 0);
-    rig.joints.push_back(joint);
-    rig.inverse_bind.push_back(Eigen::Matrix4d::Identity());
-  }
-  return rig;
-}
-
 struct Chain {
-  rig::Rig rig = chain();
+  rig::Rig rig = testing::unit_chain(3);
   GestureSkeleton skeleton = gesture_skeleton(rig);
   Pose3dInput input() const {
     Pose3dInput in;

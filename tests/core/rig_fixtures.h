@@ -3,12 +3,28 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <map>
+#include <string>
 #include <utility>
 
 #include "core/mesh/triangle_mesh.h"
 #include "core/rig/rig.h"
 
 namespace sketchlift::testing {
+
+/// A chain j0 -> j1 -> ... of `joints` joints with unit bones along +x and identity inverse
+/// binds, no meshes: for the stages where only the tree and the bind positions matter.
+inline rig::Rig unit_chain(int joints) {
+  rig::Rig rig;
+  for (int j = 0; j < joints; ++j) {
+    rig::Joint joint;
+    joint.name = "j" + std::to_string(j);
+    joint.parent = j - 1;
+    if (j > 0) joint.rest.translation = Vec3(1, 0, 0);
+    rig.joints.push_back(joint);
+    rig.inverse_bind.push_back(Eigen::Matrix4d::Identity());
+  }
+  return rig;
+}
 
 /// A closed tube of radius r from y=0 to y=2 along +y (rings every 0.125, `segments`
 /// around), two joints: joint 0 at the origin, joint 1 at (0,1,0) (child of 0). Vertices
