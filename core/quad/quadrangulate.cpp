@@ -373,6 +373,23 @@ struct Pipeline {
   Pipeline(const CurveNetwork& in, const QuadrangulateOptions& opt, const Deadline& d)
       : input(in), options(opt), deadline(d), timer{opt} {}
 
+  void prepare_cycles();
+  void segment_cycles();
+  void locate_segment_starts();
+  void merge_breaks();
+  void collect_breakpoints();
+  void build_nodes();
+  void build_spans();
+  std::vector<SpanUse> walk(int c, int from, int to) const;
+  void general_patches(int c);
+  void layout_patches();
+  void assign_counts();
+  void sample_spans();
+  void mesh_patch(size_t pi);
+  void tidy_mesh();
+  void drop_folded_cycles();
+  void report();
+
   bool is_break(int curve, int point) const {
     const auto& br = breaks[static_cast<size_t>(curve)];
     return std::binary_search(br.begin(), br.end(), point);
@@ -381,20 +398,8 @@ struct Pipeline {
 
 /// Stage "cycles": the network with its cycles (found when none are given), densified; the
 /// walked boundary of every cycle; faces with holes bridged (core/quad/interior_loops.h).
-void prepare_cycles(Pipeline& P) {
-  const auto& input = P.input;
-  const auto& options = P.options;
-  const auto& deadline = P.deadline;
-  auto& timer = P.timer;
-  auto& result = P.result;
-  auto& input_diagonal = P.input_diagonal;
-  auto& diagonal = P.diagonal;
-  auto& h = P.h;
-  auto& join_tol = P.join_tol;
-  auto& n_cycles = P.n_cycles;
-  auto& boundary = P.boundary;
-  auto& holes = P.holes;
-  const CurveNetwork& net = P.result.network;
+void Pipeline::prepare_cycles() {
+  const CurveNetwork& net = result.network;
   input_diagonal = validate_curves(input);
   if (input.cycles.empty() && !input.holes.empty()) {
     throw InvalidInput("/holes", "holes name cycles by index: they need explicit cycles");
@@ -429,18 +434,7 @@ void prepare_cycles(Pipeline& P) {
 /// Stage "segmentation", per cycle: its corners (thesis 3.2.1); a cycle without exactly four
 /// takes the general layout of 3.2, whose boundary vertices become its breaks. A found cycle
 /// the layouter cannot surface is recorded in `unsurfaced`.
-void segment_cycles(Pipeline& P) {
-  const auto& input = P.input;
-  const auto& options = P.options;
-  const auto& deadline = P.deadline;
-  auto& h = P.h;
-  auto& n_cycles = P.n_cycles;
-  auto& boundary = P.boundary;
-  auto& holes = P.holes;
-  auto& corner_samples = P.corner_samples;
-  auto& real_corners = P.real_corners;
-  auto& general = P.general;
-  auto& unsurfaced = P.unsurfaced;
+void Pipeline::segment_cycles() {
   corner_samples.assign(static_cast<size_t>(n_cycles), {});
   real_corners.assign(static_cast<size_t>(n_cycles), {});  // never merged (3.3)
   general.assign(static_cast<size_t>(n_cycles), std::nullopt);
@@ -481,13 +475,7 @@ void segment_cycles(Pipeline& P) {
   }
 }
 
-void locate_segment_starts(Pipeline& P) {
-  auto& n_cycles = P.n_cycles;
-  auto& boundary = P.boundary;
-  auto& corner_samples = P.corner_samples;
-  auto& general = P.general;
-  auto& segment_samples = P.segment_samples;
-  auto& segment_vertices = P.segment_vertices;
+void Pipeline::locate_segment_starts() {
   // Boundary sample at the start of every segment (reported per cycle, for diagnostics).
   segment_samples.assign(static_cast<size_t>(n_cycles), {});
   segment_vertices.assign(static_cast<size_t>(n_cycles), {});
@@ -508,16 +496,8 @@ void locate_segment_starts(Pipeline& P) {
   }
 }
 
-void merge_breaks(Pipeline& P) {
-  const auto& options = P.options;
-  auto& n_cycles = P.n_cycles;
-  auto& boundary = P.boundary;
-  auto& holes = P.holes;
-  auto& corner_samples = P.corner_samples;
-  auto& real_corners = P.real_corners;
-  auto& segment_samples = P.segment_samples;
-  auto& merged_breaks = P.merged_breaks;
-  const CurveNetwork& net = P.result.network;
+void Pipeline::merge_breaks() {
+  const CurveNetwork& net = result.network;
   // Thesis 3.3: breaks of neighbouring cycles that nearly meet on a shared curve are merged.
   merged_breaks.assign(static_cast<size_t>(n_cycles), {});
   if (options.break_merge_spacings > 0) {
@@ -540,13 +520,8 @@ void merge_breaks(Pipeline& P) {
   }
 }
 
-void collect_breakpoints(Pipeline& P) {
-  auto& n_cycles = P.n_cycles;
-  auto& boundary = P.boundary;
-  auto& corner_samples = P.corner_samples;
-  auto& n_curves = P.n_curves;
-  auto& breaks = P.breaks;
-  const CurveNetwork& net = P.result.network;
+void Pipeline::collect_breakpoints() {
+  const CurveNetwork& net = result.network;
   // Breakpoints: both ends of every used curve plus every corner of every cycle using it.
   n_curves = net.curves.size();
   breaks.assign(n_curves, {});
@@ -567,19 +542,8 @@ void collect_breakpoints(Pipeline& P) {
   }
 }
 
-void build_nodes(Pipeline& P) {
-  auto& join_tol = P.join_tol;
-  auto& n_cycles = P.n_cycles;
-  auto& boundary = P.boundary;
-  auto& segment_samples = P.segment_samples;
-  auto& segment_vertices = P.segment_vertices;
-  auto& n_curves = P.n_curves;
-  auto& breaks = P.breaks;
-  auto& graph = P.graph;
-  auto& keys = P.keys;
-  auto& key_index = P.key_index;
-  auto& key_node = P.key_node;
-  const CurveNetwork& net = P.result.network;
+void Pipeline::build_nodes() {
+  const CurveNetwork& net = result.network;
   // Nodes: one per breakpoint key; curve ends that meet (cycle joins, or within the join
   // tolerance) are one node whose position is that of its smallest key.
   keys.clear();
@@ -636,14 +600,8 @@ void build_nodes(Pipeline& P) {
   }
 }
 
-void build_spans(Pipeline& P) {
-  auto& n_curves = P.n_curves;
-  auto& breaks = P.breaks;
-  auto& graph = P.graph;
-  auto& key_index = P.key_index;
-  auto& key_node = P.key_node;
-  auto& span_at = P.span_at;
-  const CurveNetwork& net = P.result.network;
+void Pipeline::build_spans() {
+  const CurveNetwork& net = result.network;
   // Spans: consecutive breakpoints of each curve.
   span_at.clear();  // (curve, first point) -> span
   for (size_t cv = 0; cv < n_curves; ++cv) {
@@ -668,10 +626,8 @@ void build_spans(Pipeline& P) {
 }
 
 /// The spans along cycle c from boundary sample `from` to boundary sample `to`.
-std::vector<SpanUse> walk(const Pipeline& P, int c, int from, int to) {
-  auto& boundary = P.boundary;
-  auto& span_at = P.span_at;
-  const CurveNetwork& net = P.result.network;
+std::vector<SpanUse> Pipeline::walk(int c, int from, int to) const {
+  const CurveNetwork& net = result.network;
   const CycleBoundary& b = boundary[static_cast<size_t>(c)];
   const int m = static_cast<int>(b.points.size());
   const int steps = static_cast<int>(b.step_start.size());
@@ -681,7 +637,7 @@ std::vector<SpanUse> walk(const Pipeline& P, int c, int from, int to) {
     const int step = b.step[static_cast<size_t>(p)];
     const int next_start = b.step_start[static_cast<size_t>((step + 1) % steps)];
     int q = (p + 1) % m;
-    while (q != next_start && !P.is_break(b.curve[static_cast<size_t>(q)], b.curve_point[static_cast<size_t>(q)])) {
+    while (q != next_start && !is_break(b.curve[static_cast<size_t>(q)], b.curve_point[static_cast<size_t>(q)])) {
       q = (q + 1) % m;
     }
     const int curve = b.curve[static_cast<size_t>(p)];
@@ -698,83 +654,70 @@ std::vector<SpanUse> walk(const Pipeline& P, int c, int from, int to) {
 
 /// The patches of cycle c's general layout: its boundary curves walk the spans, its interior
 /// curves become new spans between new nodes.
-void general_patches(Pipeline& P, int c) {
-  auto& holes = P.holes;
-  auto& general = P.general;
-  auto& merged_breaks = P.merged_breaks;
-  auto& graph = P.graph;
-  auto& key_index = P.key_index;
-  auto& key_node = P.key_node;
-  auto& patches = P.patches;
-  const CycleBoundary& b = P.boundary[static_cast<size_t>(c)];
-    const CycleLayout& l = *general[static_cast<size_t>(c)];
-    std::vector<int> sample = layout_vertex_samples(l, b);
-    for (int& k : sample)
-      if (const auto it = merged_breaks[static_cast<size_t>(c)].find(k); it != merged_breaks[static_cast<size_t>(c)].end()) k = it->second;
-    std::vector<int> vnode(l.vertices.size(), -1);
-    for (size_t v = 0; v < l.vertices.size(); ++v) {
-      if (sample[v] >= 0) {
-        const size_t k = static_cast<size_t>(sample[v]);
-        vnode[v] = key_node[static_cast<size_t>(key_index.at({b.curve[k], b.curve_point[k]}))];
-      } else {
-        vnode[v] = static_cast<int>(graph.nodes.size());
-        graph.nodes.push_back(l.vertices[v]);
-      }
+void Pipeline::general_patches(int c) {
+  const CycleBoundary& b = boundary[static_cast<size_t>(c)];
+  const CycleLayout& l = *general[static_cast<size_t>(c)];
+  std::vector<int> sample = layout_vertex_samples(l, b);
+  for (int& k : sample)
+    if (const auto it = merged_breaks[static_cast<size_t>(c)].find(k); it != merged_breaks[static_cast<size_t>(c)].end()) k = it->second;
+  std::vector<int> vnode(l.vertices.size(), -1);
+  for (size_t v = 0; v < l.vertices.size(); ++v) {
+    if (sample[v] >= 0) {
+      const size_t k = static_cast<size_t>(sample[v]);
+      vnode[v] = key_node[static_cast<size_t>(key_index.at({b.curve[k], b.curve_point[k]}))];
+    } else {
+      vnode[v] = static_cast<int>(graph.nodes.size());
+      graph.nodes.push_back(l.vertices[v]);
     }
-    std::vector<std::vector<SpanUse>> curve_uses(l.curves.size());
-    for (size_t e = 0; e < l.curves.size(); ++e) {
-      const int from = l.curve_ends[e][0], to = l.curve_ends[e][1];
-      if (l.curve_segment[e] >= 0) {
-        std::array<int, 2> ends{sample[static_cast<size_t>(from)], sample[static_cast<size_t>(to)]};
-        if (holes.has_holes[static_cast<size_t>(c)]) ends = boundary_piece_range(b, ends[0], ends[1], polyline_length(l.curves[e]));
-        curve_uses[e] = walk(P, c, ends[0], ends[1]);
-      } else {
-        Span sp;
-        sp.points = l.curves[e];
-        sp.node = {vnode[static_cast<size_t>(from)], vnode[static_cast<size_t>(to)]};
-        sp.length = polyline_length(sp.points);
-        curve_uses[e] = {{static_cast<int>(graph.spans.size()), false}};
-        graph.spans.push_back(std::move(sp));
-      }
+  }
+  std::vector<std::vector<SpanUse>> curve_uses(l.curves.size());
+  for (size_t e = 0; e < l.curves.size(); ++e) {
+    const int from = l.curve_ends[e][0], to = l.curve_ends[e][1];
+    if (l.curve_segment[e] >= 0) {
+      std::array<int, 2> ends{sample[static_cast<size_t>(from)], sample[static_cast<size_t>(to)]};
+      if (holes.has_holes[static_cast<size_t>(c)]) ends = boundary_piece_range(b, ends[0], ends[1], polyline_length(l.curves[e]));
+      curve_uses[e] = walk(c, ends[0], ends[1]);
+    } else {
+      Span sp;
+      sp.points = l.curves[e];
+      sp.node = {vnode[static_cast<size_t>(from)], vnode[static_cast<size_t>(to)]};
+      sp.length = polyline_length(sp.points);
+      curve_uses[e] = {{static_cast<int>(graph.spans.size()), false}};
+      graph.spans.push_back(std::move(sp));
     }
-    for (const LayoutPatch& lp : l.patches) {
-      PatchLayout patch;
-      patch.cycle = c;
-      for (int k = 0; k < 4; ++k) {
-        std::vector<SpanUse> uses = curve_uses[static_cast<size_t>(lp.sides[k])];
-        if (lp.reversed[k]) {
-          std::reverse(uses.begin(), uses.end());
-          for (SpanUse& u : uses) u.reversed = !u.reversed;
-        }
-        patch.sides[static_cast<size_t>(k)] = std::move(uses);
+  }
+  for (const LayoutPatch& lp : l.patches) {
+    PatchLayout patch;
+    patch.cycle = c;
+    for (int k = 0; k < 4; ++k) {
+      std::vector<SpanUse> uses = curve_uses[static_cast<size_t>(lp.sides[k])];
+      if (lp.reversed[k]) {
+        std::reverse(uses.begin(), uses.end());
+        for (SpanUse& u : uses) u.reversed = !u.reversed;
       }
-      patches.push_back(std::move(patch));
+      patch.sides[static_cast<size_t>(k)] = std::move(uses);
     }
+    patches.push_back(std::move(patch));
+  }
 }
 
 /// The layouters: a four-sided cycle is one patch, sides from corner to corner; other
 /// cycles take the patches of their general layout (core/quad/cycle_layout.h).
-void layout_patches(Pipeline& P) {
-  auto& n_cycles = P.n_cycles;
-  auto& holes = P.holes;
-  auto& corner_samples = P.corner_samples;
-  auto& general = P.general;
-  auto& unsurfaced = P.unsurfaced;
-  auto& patches = P.patches;
+void Pipeline::layout_patches() {
   patches.clear();
   for (int c = 0; c < n_cycles; ++c) {
     if (unsurfaced[static_cast<size_t>(c)]) continue;
     if (holes.is_hole[static_cast<size_t>(c)]) continue;
     const auto& corners = corner_samples[static_cast<size_t>(c)];
     if (general[static_cast<size_t>(c)]) {
-      general_patches(P, c);
+      general_patches(c);
       continue;
     }
     PatchLayout patch;
     patch.cycle = c;
     for (int side = 0; side < 4; ++side) {
       patch.sides[static_cast<size_t>(side)] =
-          walk(P, c, corners[static_cast<size_t>(side)], corners[static_cast<size_t>((side + 1) % 4)]);
+          walk(c, corners[static_cast<size_t>(side)], corners[static_cast<size_t>((side + 1) % 4)]);
     }
     patches.push_back(std::move(patch));
   }
@@ -782,14 +725,7 @@ void layout_patches(Pipeline& P) {
 
 /// Stage "layout": one interval count per span, equal on opposite sides of every patch
 /// (thesis 3.3; core/quad/interval_assignment.h).
-void assign_counts(Pipeline& P) {
-  const auto& options = P.options;
-  const auto& deadline = P.deadline;
-  auto& h = P.h;
-  auto& graph = P.graph;
-  auto& patches = P.patches;
-  auto& constraints = P.constraints;
-  auto& counts = P.counts;
+void Pipeline::assign_counts() {
   std::vector<int> minimum(graph.spans.size());
   std::vector<double> lengths(graph.spans.size());
   for (size_t s = 0; s < graph.spans.size(); ++s) {
@@ -842,16 +778,8 @@ void assign_counts(Pipeline& P) {
 }
 
 /// Stage "meshing", first step: the span nodes, then every span sampled once.
-void sample_spans(Pipeline& P) {
-  const auto& deadline = P.deadline;
-  auto& graph = P.graph;
-  auto& constraints = P.constraints;
-  auto& counts = P.counts;
-  auto& span_ids = P.span_ids;
-  auto& span_t = P.span_t;
-  auto& on_curve = P.on_curve;
-  auto& violated = P.violated;
-  PolyMesh& mesh = P.result.mesh;
+void Pipeline::sample_spans() {
+  PolyMesh& mesh = result.mesh;
   mesh.vertices = graph.nodes;
   // Every span sampled once: vertex ids and arc-length fractions from node[0] to node[1].
   span_ids.assign(graph.spans.size(), {});
@@ -881,16 +809,8 @@ void sample_spans(Pipeline& P) {
 }
 
 /// One patch meshed as a Coons grid on its four sides' samples.
-void mesh_patch(Pipeline& P, size_t pi) {
-  const auto& deadline = P.deadline;
-  auto& result = P.result;
-  auto& graph = P.graph;
-  auto& patches = P.patches;
-  auto& span_ids = P.span_ids;
-  auto& span_t = P.span_t;
-  auto& on_curve = P.on_curve;
-  auto& violated = P.violated;
-  PolyMesh& mesh = P.result.mesh;
+void Pipeline::mesh_patch(size_t pi) {
+  PolyMesh& mesh = result.mesh;
   deadline.check("meshing");
   const PatchLayout& patch = patches[pi];
   std::array<std::vector<int>, 4> ids;
@@ -977,14 +897,8 @@ void mesh_patch(Pipeline& P, size_t pi) {
   result.patches.push_back(out);
 }
 
-void tidy_mesh(Pipeline& P) {
-  auto& result = P.result;
-  auto& n_cycles = P.n_cycles;
-  auto& unsurfaced = P.unsurfaced;
-  auto& segment_vertices = P.segment_vertices;
-  auto& counts = P.counts;
-  auto& on_curve = P.on_curve;
-  PolyMesh& mesh = P.result.mesh;
+void Pipeline::tidy_mesh() {
+  PolyMesh& mesh = result.mesh;
   // Slightly folded quads (a dart at a patch corner of a coarse grid) are repaired by
   // smoothing the free vertices near them; vertices on input curves stay where they are.
   {
@@ -1001,14 +915,7 @@ void tidy_mesh(Pipeline& P) {
     drop_cycles(result, segment_vertices, std::vector<char>(static_cast<size_t>(n_cycles), 0));
 }
 
-void drop_folded_cycles(Pipeline& P) {
-  const auto& input = P.input;
-  auto& result = P.result;
-  auto& n_cycles = P.n_cycles;
-  auto& general = P.general;
-  auto& unsurfaced = P.unsurfaced;
-  auto& segment_samples = P.segment_samples;
-  auto& segment_vertices = P.segment_vertices;
+void Pipeline::drop_folded_cycles() {
   // A cycle whose quads fold is never returned as if it were surfaced: a requested cycle is
   // Unsolvable at its pointer; a found one is left out and reported like one the layouter
   // could not surface (its layout does not fit the face). Folds: core/mesh/quad_quality.h.
@@ -1031,18 +938,8 @@ void drop_folded_cycles(Pipeline& P) {
 }
 
 /// Stage "meshing", last step: the per-cycle reports and the mesh's own checks.
-void report(Pipeline& P) {
-  const auto& input = P.input;
-  const auto& deadline = P.deadline;
-  auto& result = P.result;
-  auto& n_cycles = P.n_cycles;
-  auto& boundary = P.boundary;
-  auto& holes = P.holes;
-  auto& general = P.general;
-  auto& unsurfaced = P.unsurfaced;
-  auto& segment_samples = P.segment_samples;
-  auto& segment_vertices = P.segment_vertices;
-  const CurveNetwork& net = P.result.network;
+void Pipeline::report() {
+  const CurveNetwork& net = result.network;
   int irregular = 0;
   for (int c = 0; c < n_cycles; ++c) {
     CycleReport rep;
@@ -1089,22 +986,22 @@ void report(Pipeline& P) {
 Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const QuadrangulateOptions& options,
                                        const Deadline& deadline) {
   Pipeline P(input, options, deadline);
-  prepare_cycles(P);
-  segment_cycles(P);
-  locate_segment_starts(P);
-  merge_breaks(P);
-  collect_breakpoints(P);
-  build_nodes(P);
-  build_spans(P);
-  layout_patches(P);
+  P.prepare_cycles();
+  P.segment_cycles();
+  P.locate_segment_starts();
+  P.merge_breaks();
+  P.collect_breakpoints();
+  P.build_nodes();
+  P.build_spans();
+  P.layout_patches();
   P.timer.done("segmentation");
-  assign_counts(P);
+  P.assign_counts();
   P.timer.done("layout");
-  sample_spans(P);
-  for (size_t pi = 0; pi < P.patches.size(); ++pi) mesh_patch(P, pi);
-  tidy_mesh(P);
-  drop_folded_cycles(P);
-  report(P);
+  P.sample_spans();
+  for (size_t pi = 0; pi < P.patches.size(); ++pi) P.mesh_patch(pi);
+  P.tidy_mesh();
+  P.drop_folded_cycles();
+  P.report();
   P.timer.done("meshing");
   return std::move(P.result);
 }
