@@ -517,6 +517,69 @@ std::vector<std::array<int, 2>> radial_hole_segments(const Polyline3& loop, cons
 
 }  // namespace
 
+namespace {
+
+/// Thesis 3.4: the bridged loop so far (`out`, with `on_bridge` per sample) and `hole` made one
+/// loop along the straight bridge from out.loop[pa] to hole[pb], of length `length` sampled at
+/// about `step`: outer[pa ..] -> A -> bridge -> hole[pb ..] -> B -> bridge back. `hole_origin`
+/// maps a hole sample to its (loop, sample) origin.
+template <class HoleOrigin>
+void splice_hole(BridgedLoop& out, std::vector<char>& on_bridge, const Polyline3& hole, size_t pa, size_t pb,
+                 double length, double step, const HoleOrigin& hole_origin) {
+  const Vec3 A = out.loop[pa], B = hole[pb];
+  const int n = std::max(2, static_cast<int>(std::round(length / step)));
+  Polyline3 bridge;  // interior samples A -> B
+  for (int k = 1; k < n; ++k) bridge.push_back(A + (B - A) * (static_cast<double>(k) / n));
+
+  // outer[pa ..] -> A -> bridge -> hole[pb ..] -> B -> bridge back.
+  const size_t m = out.loop.size(), mh = hole.size();
+  Polyline3 loop;
+  std::vector<char> flag;
+  std::vector<int> joins;
+  std::vector<std::array<int, 2>> origin;
+  for (size_t k = 0; k < m; ++k) {
+    loop.push_back(out.loop[(pa + k) % m]);
+    flag.push_back(on_bridge[(pa + k) % m]);
+    origin.push_back(out.origin[(pa + k) % m]);
+  }
+  for (int j : out.joins) joins.push_back(static_cast<int>((static_cast<size_t>(j) + m - pa) % m));
+  for (auto& side : out.bridge_sides)
+    for (int& k : side) k = static_cast<int>((static_cast<size_t>(k) + m - pa) % m);
+  joins.push_back(0);
+  joins.push_back(static_cast<int>(loop.size()));
+  loop.push_back(A);
+  flag.push_back(1);
+  origin.push_back(out.origin[pa]);
+  for (const Vec3& x : bridge) { loop.push_back(x); flag.push_back(1); origin.push_back({-1, -1}); }
+  joins.push_back(static_cast<int>(loop.size()));
+  for (size_t k = 0; k < mh; ++k) {
+    loop.push_back(hole[(pb + k) % mh]);
+    flag.push_back(k == 0);
+    origin.push_back(hole_origin((pb + k) % mh));
+  }
+  joins.push_back(static_cast<int>(loop.size()));
+  loop.push_back(B);
+  flag.push_back(1);
+  origin.push_back(hole_origin(pb));
+  for (auto it = bridge.rbegin(); it != bridge.rend(); ++it) { loop.push_back(*it); flag.push_back(1); origin.push_back({-1, -1}); }
+  flag[0] = 1;
+  const int hole_start = static_cast<int>(m) + n;
+  const int back_start = hole_start + static_cast<int>(mh);
+  out.bridge_sides.push_back({static_cast<int>(m), hole_start});
+  out.bridge_sides.push_back({back_start, 0});
+  std::sort(joins.begin(), joins.end());
+  joins.erase(std::unique(joins.begin(), joins.end()), joins.end());
+  out.loop = std::move(loop);
+  out.origin = std::move(origin);
+  on_bridge = std::move(flag);
+  out.joins = std::move(joins);
+  out.bridges.push_back({A, B});
+  out.bridge_origins.push_back({out.origin[static_cast<size_t>(out.bridge_sides[out.bridge_sides.size() - 2][0])],
+                                hole_origin(pb)});
+}
+
+}  // namespace
+
 BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Polyline3>& holes,
                                   const InteriorLoopOptions& options) {
   if (outer.size() < 3) throw InvalidInput("/cycles", "the outer loop needs at least 3 points");
@@ -619,56 +682,7 @@ BridgedLoop bridge_interior_loops(const Polyline3& outer, const std::vector<Poly
     }
     if (bi < 0) throw Unsolvable(where, "no straight bridge from this hole to the face crosses no other loop");
     if (!(std::sqrt(d2) > 1e-9 * diam)) throw InvalidInput(where, "the hole touches the loop it would be bridged to");
-    const Vec3 A = out.loop[pa], B = hole[pb];
-    const int n = std::max(2, static_cast<int>(std::round(std::sqrt(d2) / step)));
-    Polyline3 bridge;  // interior samples A -> B
-    for (int k = 1; k < n; ++k) bridge.push_back(A + (B - A) * (static_cast<double>(k) / n));
-
-    // outer[pa ..] -> A -> bridge -> hole[pb ..] -> B -> bridge back.
-    const size_t m = out.loop.size(), mh = hole.size();
-    Polyline3 loop;
-    std::vector<char> flag;
-    std::vector<int> joins;
-    std::vector<std::array<int, 2>> origin;
-    for (size_t k = 0; k < m; ++k) {
-      loop.push_back(out.loop[(pa + k) % m]);
-      flag.push_back(on_bridge[(pa + k) % m]);
-      origin.push_back(out.origin[(pa + k) % m]);
-    }
-    for (int j : out.joins) joins.push_back(static_cast<int>((static_cast<size_t>(j) + m - pa) % m));
-    for (auto& side : out.bridge_sides)
-      for (int& k : side) k = static_cast<int>((static_cast<size_t>(k) + m - pa) % m);
-    joins.push_back(0);
-    joins.push_back(static_cast<int>(loop.size()));
-    loop.push_back(A);
-    flag.push_back(1);
-    origin.push_back(out.origin[pa]);
-    for (const Vec3& x : bridge) { loop.push_back(x); flag.push_back(1); origin.push_back({-1, -1}); }
-    joins.push_back(static_cast<int>(loop.size()));
-    for (size_t k = 0; k < mh; ++k) {
-      loop.push_back(hole[(pb + k) % mh]);
-      flag.push_back(k == 0);
-      origin.push_back(hole_origin((pb + k) % mh));
-    }
-    joins.push_back(static_cast<int>(loop.size()));
-    loop.push_back(B);
-    flag.push_back(1);
-    origin.push_back(hole_origin(pb));
-    for (auto it = bridge.rbegin(); it != bridge.rend(); ++it) { loop.push_back(*it); flag.push_back(1); origin.push_back({-1, -1}); }
-    flag[0] = 1;
-    const int hole_start = static_cast<int>(m) + n;
-    const int back_start = hole_start + static_cast<int>(mh);
-    out.bridge_sides.push_back({static_cast<int>(m), hole_start});
-    out.bridge_sides.push_back({back_start, 0});
-    std::sort(joins.begin(), joins.end());
-    joins.erase(std::unique(joins.begin(), joins.end()), joins.end());
-    out.loop = std::move(loop);
-    out.origin = std::move(origin);
-    on_bridge = std::move(flag);
-    out.joins = std::move(joins);
-    out.bridges.push_back({A, B});
-    out.bridge_origins.push_back({out.origin[static_cast<size_t>(out.bridge_sides[out.bridge_sides.size() - 2][0])],
-                                  hole_origin(pb)});
+    splice_hole(out, on_bridge, hole, pa, pb, std::sqrt(d2), step, hole_origin);
   }
   return out;
 }
@@ -747,44 +761,44 @@ Cycle rotated_to(const CurveNetwork& net, const std::vector<char>& is_bridge, co
   throw Unsolvable("/holes", "a bridge end is not a curve join of its cycle");
 }
 
-}  // namespace
+/// The pointer of entry e (0 outer, 1 hole) of the k-th listed hole.
+std::string hole_at(size_t k, int e) { return "/holes/" + std::to_string(k) + "/" + std::to_string(e); }
 
-BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vector<CycleBoundary>& boundary,
-                                    const InteriorLoopOptions& options) {
+/// Per cycle: the cycles listed as its holes, and where it is itself listed as a hole (-1 if not).
+struct HoleLists {
+  std::vector<std::vector<int>> holes_of;
+  std::vector<int> listed_at;
+};
+
+/// Thesis 3.4, input check: every listed hole names two known cycles, is no one's hole twice,
+/// shares no curve with its face, lies inside it without touching it, and neither lies inside
+/// another hole of that face nor around one. Marks `is_hole`.
+HoleLists list_holes(const CurveNetwork& network, const std::vector<CycleBoundary>& boundary,
+                     std::vector<char>& is_hole) {
   const int n = static_cast<int>(network.cycles.size());
-  BridgedNetwork out;
-  out.is_hole.assign(static_cast<size_t>(n), 0);
-  out.has_holes.assign(static_cast<size_t>(n), 0);
-  out.is_bridge.assign(network.curves.size(), 0);
-  out.bridges.resize(static_cast<size_t>(n));
-  out.hole_points.resize(static_cast<size_t>(n));
-  out.outer_length.assign(static_cast<size_t>(n), 0);
-  out.outer_points.resize(static_cast<size_t>(n));
-  if (network.holes.empty()) return out;  // `network` left empty: nothing to rewrite
-  out.network = network;
-  std::vector<std::vector<int>> holes_of(static_cast<size_t>(n));
-  std::vector<int> listed_at(static_cast<size_t>(n), -1);
-  auto at = [](size_t k, int e) { return "/holes/" + std::to_string(k) + "/" + std::to_string(e); };
+  HoleLists lists{std::vector<std::vector<int>>(static_cast<size_t>(n)), std::vector<int>(static_cast<size_t>(n), -1)};
+  auto& holes_of = lists.holes_of;
+  auto& listed_at = lists.listed_at;
   for (size_t k = 0; k < network.holes.size(); ++k) {
     const auto [o, h] = network.holes[k];
-    if (o < 0 || o >= n) throw InvalidInput(at(k, 0), "unknown cycle " + std::to_string(o));
-    if (h < 0 || h >= n) throw InvalidInput(at(k, 1), "unknown cycle " + std::to_string(h));
-    if (o == h) throw InvalidInput(at(k, 1), "a cycle cannot be its own hole");
+    if (o < 0 || o >= n) throw InvalidInput(hole_at(k, 0), "unknown cycle " + std::to_string(o));
+    if (h < 0 || h >= n) throw InvalidInput(hole_at(k, 1), "unknown cycle " + std::to_string(h));
+    if (o == h) throw InvalidInput(hole_at(k, 1), "a cycle cannot be its own hole");
     if (listed_at[static_cast<size_t>(h)] >= 0)
-      throw InvalidInput(at(k, 1), "cycle " + std::to_string(h) + " is already a hole (holes/" +
+      throw InvalidInput(hole_at(k, 1), "cycle " + std::to_string(h) + " is already a hole (holes/" +
                                        std::to_string(listed_at[static_cast<size_t>(h)]) + ")");
     listed_at[static_cast<size_t>(h)] = static_cast<int>(k);
-    out.is_hole[static_cast<size_t>(h)] = 1;
+    is_hole[static_cast<size_t>(h)] = 1;
     holes_of[static_cast<size_t>(o)].push_back(h);
   }
   for (size_t k = 0; k < network.holes.size(); ++k) {
     const auto [o, h] = network.holes[k];
-    if (out.is_hole[static_cast<size_t>(o)])
-      throw InvalidInput(at(k, 0), "cycle " + std::to_string(o) + " is a hole and cannot have holes of its own");
+    if (is_hole[static_cast<size_t>(o)])
+      throw InvalidInput(hole_at(k, 0), "cycle " + std::to_string(o) + " is a hole and cannot have holes of its own");
     for (const CurveRef& a : network.cycles[static_cast<size_t>(h)])
       for (const CurveRef& b : network.cycles[static_cast<size_t>(o)])
         if (a.curve == b.curve)
-          throw InvalidInput(at(k, 1), "the hole shares a curve with its outer cycle (a hole must lie inside the face)");
+          throw InvalidInput(hole_at(k, 1), "the hole shares a curve with its outer cycle (a hole must lie inside the face)");
     // Inside the outer face, and neither inside another hole of it nor around one.
     const PlaneFrame flat(vector_area(boundary[static_cast<size_t>(o)].points));
     auto flat_loop = [&](int c) {
@@ -795,9 +809,9 @@ BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vect
     const std::vector<Vec2> outer = flat_loop(o), hole = flat_loop(h);
     for (const Vec2& x : hole)
       if (!inside(x, outer))
-        throw InvalidInput(at(k, 1), "cycle " + std::to_string(h) + " is not inside its outer cycle " + std::to_string(o));
+        throw InvalidInput(hole_at(k, 1), "cycle " + std::to_string(h) + " is not inside its outer cycle " + std::to_string(o));
     check_hole_on_face(boundary[static_cast<size_t>(o)].points, boundary[static_cast<size_t>(h)].points,
-                       at(k, 1), h, o);
+                       hole_at(k, 1), h, o);
     // A hole touching its outer loop or another hole (a sample of one within 1e-6 of the
     // face's diagonal of a sample of the other) would make the bridged cycle visit a point
     // twice more than its bridges do.
@@ -815,25 +829,35 @@ BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vect
       for (size_t i = 0; i < pts.size(); ++i)
         for (size_t j = i + 1; j < pts.size() && pts[j].first.x() - pts[i].first.x() <= tol; ++j)
           if (pts[i].second != pts[j].second && (pts[i].first - pts[j].first).norm() <= tol)
-            throw InvalidInput(at(k, 1), "cycle " + std::to_string(h) + " touches its outer cycle " +
+            throw InvalidInput(hole_at(k, 1), "cycle " + std::to_string(h) + " touches its outer cycle " +
                                              std::to_string(o) + " or another of its holes");
     }
     for (int g : holes_of[static_cast<size_t>(o)]) {
       if (g == h) continue;
       const std::vector<Vec2> other = flat_loop(g);
       if (inside(hole.front(), other) || inside(other.front(), hole))
-        throw InvalidInput(at(k, 1), "holes " + std::to_string(h) + " and " + std::to_string(g) + " of cycle " +
+        throw InvalidInput(hole_at(k, 1), "holes " + std::to_string(h) + " and " + std::to_string(g) + " of cycle " +
                                          std::to_string(o) + " lie inside one another");
     }
   }
+  return lists;
+}
 
-  // Bridge every face; collect where curves must be cut and the bridge polylines.
-  struct FaceBridges {
-    int outer;
-    BridgedLoop loop;
-  };
+/// One face with holes and its bridged loop.
+struct FaceBridges {
+  int outer;
+  BridgedLoop loop;
+};
+
+/// Thesis 3.4: every face with holes bridged into one loop (bridge_interior_loops); `cuts`
+/// gets, per curve, the inner points where a bridge ends, `out` the per-face bridge data.
+std::vector<FaceBridges> bridge_faces(const CurveNetwork& network, const std::vector<CycleBoundary>& boundary,
+                                      const InteriorLoopOptions& options, const HoleLists& lists,
+                                      std::vector<std::vector<int>>& cuts, BridgedNetwork& out) {
+  const int n = static_cast<int>(network.cycles.size());
+  const auto& holes_of = lists.holes_of;
+  const auto& listed_at = lists.listed_at;
   std::vector<FaceBridges> faces;
-  std::vector<std::vector<int>> cuts(network.curves.size());
   for (int o = 0; o < n; ++o) {
     const auto& hs = holes_of[static_cast<size_t>(o)];
     if (hs.empty()) continue;
@@ -842,7 +866,7 @@ BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vect
     face_options.hole_pointers.clear();
     for (int h : hs) {
       hole_loops.push_back(boundary[static_cast<size_t>(h)].points);
-      face_options.hole_pointers.push_back(at(static_cast<size_t>(listed_at[static_cast<size_t>(h)]), 1));
+      face_options.hole_pointers.push_back(hole_at(static_cast<size_t>(listed_at[static_cast<size_t>(h)]), 1));
     }
     BridgedLoop bl = bridge_interior_loops(boundary[static_cast<size_t>(o)].points, hole_loops, face_options);
     for (const auto& ends : bl.bridge_origins)
@@ -859,8 +883,12 @@ BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vect
     out.outer_points[static_cast<size_t>(o)] = boundary[static_cast<size_t>(o)].points;
     faces.push_back({o, std::move(bl)});
   }
+  return faces;
+}
 
-  // Cut curves: piece 0 keeps the index, the others are appended; cycles walk the pieces.
+/// Curves cut at `cuts`: piece 0 keeps the index, the others are appended to out.network;
+/// its cycles walk the pieces.
+void cut_curves(const CurveNetwork& network, std::vector<std::vector<int>>& cuts, BridgedNetwork& out) {
   CurveNetwork& net = out.network;
   std::vector<std::vector<int>> pieces(network.curves.size());
   for (size_t c = 0; c < network.curves.size(); ++c) {
@@ -896,8 +924,13 @@ BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vect
     }
     cycle = std::move(walked);
   }
+}
 
-  // Bridge curves and bridged cycles.
+/// Thesis 3.4: each bridge becomes a curve of out.network, and each face's cycle walks its
+/// outer loop, then every bridge out, round its hole and back.
+void add_bridge_curves(const std::vector<FaceBridges>& faces, const std::vector<CycleBoundary>& boundary,
+                       const std::vector<std::vector<int>>& holes_of, BridgedNetwork& out) {
+  CurveNetwork& net = out.network;
   for (const FaceBridges& f : faces) {
     const double tol = 1e-9 * diagonal(boundary[static_cast<size_t>(f.outer)].points);
     const Vec3 normal = vector_area(boundary[static_cast<size_t>(f.outer)].points);
@@ -927,6 +960,29 @@ BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vect
     }
     net.cycles[static_cast<size_t>(f.outer)] = std::move(cycle);
   }
+}
+
+}  // namespace
+
+BridgedNetwork bridge_network_holes(const CurveNetwork& network, const std::vector<CycleBoundary>& boundary,
+                                    const InteriorLoopOptions& options) {
+  const int n = static_cast<int>(network.cycles.size());
+  BridgedNetwork out;
+  out.is_hole.assign(static_cast<size_t>(n), 0);
+  out.has_holes.assign(static_cast<size_t>(n), 0);
+  out.is_bridge.assign(network.curves.size(), 0);
+  out.bridges.resize(static_cast<size_t>(n));
+  out.hole_points.resize(static_cast<size_t>(n));
+  out.outer_length.assign(static_cast<size_t>(n), 0);
+  out.outer_points.resize(static_cast<size_t>(n));
+  if (network.holes.empty()) return out;  // `network` left empty: nothing to rewrite
+  out.network = network;
+  const HoleLists lists = list_holes(network, boundary, out.is_hole);
+  // Bridge every face; collect where curves must be cut and the bridge polylines.
+  std::vector<std::vector<int>> cuts(network.curves.size());
+  const std::vector<FaceBridges> faces = bridge_faces(network, boundary, options, lists, cuts, out);
+  cut_curves(network, cuts, out);
+  add_bridge_curves(faces, boundary, lists.holes_of, out);
   return out;
 }
 
