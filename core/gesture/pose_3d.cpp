@@ -10,6 +10,7 @@
 #include "core/errors.h"
 #include "core/rig/forward_kinematics.h"
 #include "core/solve/quadratic_program.h"
+#include "core/solve/sparse_interior_point.h"
 
 namespace sketchlift::gesture {
 namespace {
@@ -246,15 +247,22 @@ Pose3d solve_pose_3d(const Pose3dInput& in, const Pose3dOptions& o, const Deadli
   for (int it = 0; it < o.max_iterations && st.variables > 0; ++it) {
     if (deadline) deadline->check("pose-from-gesture: 3D pose");
     out.iterations = it + 1;
-    // Without the orders the step is one direct KKT solve; Ipopt runs only when that step
-    // violates a linearised order (the same minimiser when no order is active).
+    // Without the orders the step is one direct KKT solve; the interior-point method runs,
+    // started at that step, only when it violates a linearised order (the same minimiser
+    // when no order is active).
     solve::QpSolution sol;
     try {
-      const solve::QuadraticProgram free = step_program(in, st, o, x, {}, alpha);
+      const solve::QuadraticProgram qp = step_program(in, st, o, x, orders, alpha);
+      solve::QuadraticProgram free = qp;
+      free.inequality.resize(0, st.variables);
+      free.inequality_lower.resize(0);
+      free.inequality_upper.resize(0);
       sol = solve::solve_qp(free, {}, deadline);
-      if (!orders.empty()) {
-        const solve::QuadraticProgram qp = step_program(in, st, o, x, orders, alpha);
-        if (qp.max_violation(sol.x) > 1e-9) sol = solve::solve_qp(qp, {}, deadline, &sol.x);
+      if (qp.inequality.rows() > 0 && qp.max_violation(sol.x) > 1e-9) {
+        if (o.interior_point == Pose3dOptions::InteriorPoint::kSparse)
+          sol = solve::solve_qp_sparse_interior_point(qp, {}, deadline, &sol.x);
+        else
+          sol = solve::solve_qp(qp, {}, deadline, &sol.x);
       }
     } catch (const Unsolvable&) {
       if (orders.empty()) throw;

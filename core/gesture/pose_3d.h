@@ -42,6 +42,11 @@ struct Pose3dOptions {
   double kick_degrees = 5.0;
   /// Bones drawn shorter than this fraction of their length get the kick. Ours.
   double kick_below = 0.95;
+  /// Solver of the steps whose free minimiser violates a linearised depth order:
+  /// solve::solve_qp_sparse_interior_point (default; it falls back to Ipopt itself) or
+  /// solve::solve_qp (Ipopt). Both give the same step to the solvers' tolerances. Ours.
+  enum class InteriorPoint { kSparse, kIpopt };
+  InteriorPoint interior_point = InteriorPoint::kSparse;
 };
 
 struct Pose3dInput {
@@ -69,8 +74,9 @@ struct Pose3d {
 /// Thesis 5.7. Rotations are applied about each embedded joint (its subtree turns rigidly);
 /// joints that ride along keep their bind local rotation. The offset of the view puts the
 /// centroid of the embedded joints on the embedding's centroid and the nearest joint at
-/// depth 0. Each program goes through solve::solve_qp (direct KKT solve without active
-/// orders, Ipopt with them). Checks `deadline` every iteration.
+/// depth 0. Each program is one direct KKT solve (solve::solve_qp) unless its minimiser
+/// violates a linearised order; then Pose3dOptions::interior_point solves it, started at that
+/// minimiser. Checks `deadline` every iteration.
 Pose3d solve_pose_3d(const Pose3dInput& input, const Pose3dOptions& options = {},
                      const Deadline* deadline = nullptr);
 

@@ -77,5 +77,34 @@ TEST(Pose3d, PlacesTheEmbeddedJointsOnTheirCentroid) {
   EXPECT_NEAR((p.view.to_drawing(Vec3(0, 0, 0)) - p.positions[0]).norm(), 0.0, 1e-6);
 }
 
+TEST(Pose3d, SparseInteriorPointGivesTheIpoptPose) {
+  Chain c;
+  // Two depth orders on the foreshortened chain: steps whose free minimiser violates a
+  // linearised order go to the chosen solver, and both solvers must reach the same pose.
+  for (double sign : {1.0, -1.0}) {
+    Pose3dInput in = c.input();
+    in.embedding = {Vec2(0, 0), Vec2(60, 0), Vec2(160, 30)};
+    DepthOrder behind;  // sign * (z(elbow) - z(root)) >= 40
+    behind.terms = {{1, sign}, {0, -sign}};
+    behind.margin = 40.0;
+    DepthOrder tip;  // sign * (z(tip) - z(elbow)) >= 10
+    tip.terms = {{2, sign}, {1, -sign}};
+    tip.margin = 10.0;
+    in.orders = {behind, tip};
+    Pose3dOptions ipopt;
+    ipopt.interior_point = Pose3dOptions::InteriorPoint::kIpopt;
+    Pose3dOptions sparse;
+    sparse.interior_point = Pose3dOptions::InteriorPoint::kSparse;
+    const Pose3d a = solve_pose_3d(in, ipopt), b = solve_pose_3d(in, sparse);
+    ASSERT_EQ(a.positions.size(), b.positions.size());
+    for (size_t j = 0; j < a.positions.size(); ++j)
+      EXPECT_NEAR((a.positions[j] - b.positions[j]).norm(), 0.0, 1e-3) << "joint " << j;
+    EXPECT_NEAR(a.energy, b.energy, 1e-6 * std::max(1.0, a.energy));
+    EXPECT_EQ(a.iterations, b.iterations);
+    EXPECT_EQ(a.orders_violated, b.orders_violated);
+    EXPECT_GT(sign * (b.positions[1].z() - b.positions[0].z()), 40.0 - 0.5);
+  }
+}
+
 }  // namespace
 }  // namespace sketchlift::gesture
