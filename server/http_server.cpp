@@ -33,6 +33,17 @@ constexpr std::size_t kReadChunk = 64 * 1024;
 thread_local bool t_close_after_response = false;
 thread_local bool t_release_memory_after_response = false;
 
+/// Fixes glibc's mmap and trim thresholds, which it otherwise raises after each freed large
+/// block (up to 32 MiB and 64 MiB). With the raised ones, a solve's arrays live in the worker
+/// threads' arenas and end in each arena's top chunk, which malloc_trim(0) does not shrink
+/// outside the main arena: measured 68-165 MB at rest after 4 x 400k-quad GLB answers. With
+/// these, blocks of 1 MiB and more are mmapped (unmapped on free) and a top over 4 MiB is
+/// shrunk on free.
+void fix_malloc_thresholds() {
+  ::mallopt(M_MMAP_THRESHOLD, 1 << 20);
+  ::mallopt(M_TRIM_THRESHOLD, 4 << 20);
+}
+
 /// The accept loop runs each job at once: our process_and_close_socket only hands the
 /// socket to the epoll thread.
 class InlineQueue final : public httplib::TaskQueue {
@@ -396,6 +407,7 @@ void HttpServer::Impl::finish() {
 }
 
 HttpServer::HttpServer(Options options) : impl_(std::make_unique<Impl>(*this, options)) {
+  fix_malloc_thresholds();
   new_task_queue = [] { return new InlineQueue; };
 }
 
