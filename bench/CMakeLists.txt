@@ -5,5 +5,6 @@ foreach(src ${BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE sketchlift_api benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE
-    SKETCHLIFT_SHARED_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+    SKETCHLIFT_SHARED_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+    SKETCHLIFT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 endforeach()
