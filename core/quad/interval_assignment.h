@@ -22,10 +22,11 @@ struct IntervalOptions {
   double mismatch_weight = 1000.0;
   /// Solve the thesis' integer program with CBC; false: the greedy alone (Ours).
   bool use_solver = true;
-  /// Wall-clock limit of CBC for the whole network, seconds (Ours: a safety bound for an
-  /// interactive call; the node limit below normally stops it first). It never takes more
-  /// than half of what the deadline leaves.
-  double solver_seconds = 0.25;
+  /// Wall-clock limit of CBC for the whole network, seconds (Ours: a safety bound). The node
+  /// limit below stops CBC first, so the counts do not depend on machine load: on iron, the
+  /// slowest shared network (about 0.15 s of layout), this holds at six times the load that
+  /// made a 0.25 s limit fire. It never takes more than half of what the deadline leaves.
+  double solver_seconds = 2.0;
   /// Branch-and-bound nodes per connected system of constraints (Ours): the deterministic
   /// bound on CBC's work; the best assignment found within it is used.
   int solver_nodes = 500;
