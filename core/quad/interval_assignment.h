@@ -23,9 +23,8 @@ struct IntervalOptions {
   /// Solve the thesis' integer program with CBC; false: the greedy alone (Ours).
   bool use_solver = true;
   /// Wall-clock limit of CBC for the whole network, seconds (Ours: a safety bound). The node
-  /// limit below stops CBC first, so the counts do not depend on machine load: on iron, the
-  /// slowest shared network (about 0.15 s of layout), this holds at six times the load that
-  /// made a 0.25 s limit fire. It never takes more than half of what the deadline leaves.
+  /// limit below stops CBC first, even on a loaded machine, so the counts do not depend on
+  /// load. It never takes more than half of what the deadline leaves.
   double solver_seconds = 2.0;
   /// Branch-and-bound nodes per connected system of constraints (Ours): the deterministic
   /// bound on CBC's work; the best assignment found within it is used.
