@@ -86,38 +86,12 @@ TEST(HttpServerTest, MainPortAnswersWithin100msWhile200SlowClientsHoldConnection
   Settings s = test_settings();
   s.threads = 8;
   TestServer server(s, echo_endpoints());
-  std::vector<int> trickling, silent;
-  for (int i = 0; i < 200; ++i) {
-    const int fd = open_sent(server.port(), "GET /livez HTTP/1.1\r\nHost: x\r\n");
-    ASSERT_GE(fd, 0) << "connection " << i;
-    (i % 2 ? silent : trickling).push_back(fd);
-  }
-  std::atomic<bool> stop{false};
-  std::thread trickle([&] {
-    for (int n = 0; !stop; ++n) {
-      const std::string line = "X-Slow-" + std::to_string(n) + ": 1\r\n";
-      for (int fd : trickling) ::send(fd, line.data(), line.size(), MSG_NOSIGNAL);
-      std::this_thread::sleep_for(200ms);
-    }
-  });
+  SlowClients slow(server.port(), 200);
+  ASSERT_EQ(slow.opened(), 200);
   auto c = server.client();
-  int answered = 0;
-  const auto until = Clock::now() + 2s;
-  while (Clock::now() < until) {
-    const auto start = Clock::now();
-    auto r = c.Get("/livez");
-    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-    ASSERT_TRUE(r) << "request " << answered;
-    EXPECT_EQ(r->status, 200);
-    EXPECT_LT(ms, 100.0) << "request " << answered;
-    ++answered;
-    std::this_thread::sleep_for(20ms);
-  }
-  EXPECT_GE(answered, 10);
-  stop = true;
-  trickle.join();
-  for (int fd : trickling) ::close(fd);
-  for (int fd : silent) ::close(fd);
+  LivezTimes t;
+  time_livez(c, 2s, 100.0, t);
+  EXPECT_GE(t.answered, 10);
 }
 
 // A request's headers must be complete within --header-timeout of its first byte, however

@@ -77,43 +77,14 @@ TEST(ProbeListenerTest, ReadyzOnTheProbePortTurns503WhileDraining) {
 // within 100 ms (a behaviour bound, generous for loopback) for as long as they last.
 TEST(ProbeListenerTest, LivezAnswersWithin100msWhile200SlowClientsHoldTheMainPort) {
   TestServer server(probe_settings(), echo_endpoints());
-  std::vector<int> trickling, silent;
-  for (int i = 0; i < 200; ++i) {
-    const int fd = open_sent(server.port(), "GET /livez HTTP/1.1\r\nHost: x\r\n");
-    ASSERT_GE(fd, 0) << "connection " << i;
-    (i % 2 ? silent : trickling).push_back(fd);
-  }
-  std::atomic<bool> stop{false};
-  std::thread trickle([&] {
-    for (int n = 0; !stop; ++n) {
-      const std::string line = "X-Slow-" + std::to_string(n) + ": 1\r\n";
-      for (int fd : trickling) ::send(fd, line.data(), line.size(), MSG_NOSIGNAL);
-      std::this_thread::sleep_for(200ms);
-    }
-  });
-
+  SlowClients slow(server.port(), 200);
+  ASSERT_EQ(slow.opened(), 200);
   auto c = probe_client(server);
-  int answered = 0;
-  double worst_ms = 0;
-  const auto until = Clock::now() + 3s;
-  while (Clock::now() < until) {
-    const auto start = Clock::now();
-    auto r = c.Get("/livez");
-    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-    ASSERT_TRUE(r) << "probe " << answered << " got no answer";
-    EXPECT_EQ(r->status, 200);
-    EXPECT_LT(ms, 100.0) << "probe " << answered;
-    worst_ms = std::max(worst_ms, ms);
-    ++answered;
-    std::this_thread::sleep_for(20ms);
-  }
-  EXPECT_GE(answered, 20);
-  std::cout << "probe /livez under 200 slow clients: " << answered << " answers, worst "
-            << worst_ms << " ms\n";
-  stop = true;
-  trickle.join();
-  for (int fd : trickling) ::close(fd);
-  for (int fd : silent) ::close(fd);
+  LivezTimes t;
+  time_livez(c, 3s, 100.0, t);
+  EXPECT_GE(t.answered, 20);
+  std::cout << "probe /livez under 200 slow clients: " << t.answered << " answers, worst "
+            << t.worst_ms << " ms\n";
 }
 
 }  // namespace

@@ -6,10 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -119,6 +123,64 @@ inline std::string raw_exchange(int port, const std::string& bytes, double timeo
   for (ssize_t n; (n = ::recv(fd, buf, sizeof buf, 0)) > 0;) reply.append(buf, static_cast<std::size_t>(n));
   ::close(fd);
   return reply;
+}
+
+/// `count` connections to `port` that have sent a partial /livez header: every second one goes
+/// silent, the others send one more header line every 200 ms until destroyed.
+class SlowClients {
+ public:
+  SlowClients(int port, int count) {
+    for (int i = 0; i < count; ++i) {
+      const int fd = open_sent(port, "GET /livez HTTP/1.1\r\nHost: x\r\n");
+      if (fd < 0) return;  // opened() < count tells the test
+      (i % 2 ? silent_ : trickling_).push_back(fd);
+    }
+    trickle_ = std::thread([this] {
+      for (int n = 0; !stop_; ++n) {
+        const std::string line = "X-Slow-" + std::to_string(n) + ": 1\r\n";
+        for (int fd : trickling_) ::send(fd, line.data(), line.size(), MSG_NOSIGNAL);
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      }
+    });
+  }
+  ~SlowClients() {
+    stop_ = true;
+    if (trickle_.joinable()) trickle_.join();
+    for (int fd : trickling_) ::close(fd);
+    for (int fd : silent_) ::close(fd);
+  }
+  SlowClients(const SlowClients&) = delete;
+  SlowClients& operator=(const SlowClients&) = delete;
+
+  int opened() const { return static_cast<int>(trickling_.size() + silent_.size()); }
+
+ private:
+  std::vector<int> trickling_, silent_;
+  std::atomic<bool> stop_{false};
+  std::thread trickle_;
+};
+
+/// GET /livez through `client` every 20 ms for `duration`; each must answer 200 within
+/// `limit_ms`. Counts the answers and the slowest one.
+struct LivezTimes {
+  int answered = 0;
+  double worst_ms = 0.0;
+};
+inline void time_livez(httplib::Client& client, std::chrono::milliseconds duration, double limit_ms,
+                       LivezTimes& out) {
+  using Clock = std::chrono::steady_clock;
+  const auto until = Clock::now() + duration;
+  while (Clock::now() < until) {
+    const auto start = Clock::now();
+    auto r = client.Get("/livez");
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    ASSERT_TRUE(r) << "request " << out.answered << " got no answer";
+    EXPECT_EQ(r->status, 200);
+    EXPECT_LT(ms, limit_ms) << "request " << out.answered;
+    out.worst_ms = std::max(out.worst_ms, ms);
+    ++out.answered;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 /// The process still serves after whatever the test sent.
