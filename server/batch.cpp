@@ -28,19 +28,6 @@ std::string lower_extension(const fs::path& path) {
   return ext;
 }
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void write_file(const fs::path& path, const std::string& data) {
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(data.data(), static_cast<std::streamsize>(data.size()));
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
 bool any_directory(const BatchJob& job) {
   return std::any_of(job.inputs.begin(), job.inputs.end(),
                      [](const std::string& in) { return fs::is_directory(in); });
@@ -180,6 +167,7 @@ int run_batch(const BatchJob& job, const Endpoint& endpoint, std::ostream& progr
     try {
       const std::string body = read_file(in.path);
       const api::Encoded answer = endpoint(body, in.content_type, context);
+      if (outputs[i].has_parent_path()) fs::create_directories(outputs[i].parent_path());
       write_file(outputs[i], answer.body);
       outcome = "ok";
     } catch (...) {
@@ -204,6 +192,18 @@ int run_batch(const BatchJob& job, const Endpoint& endpoint, std::ostream& progr
   progress << failed.size() << " of " << inputs.size() << " inputs failed:\n";
   for (const auto& f : failed) progress << "  " << f << '\n';
   return 1;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void write_file(const std::filesystem::path& path, const std::string& data) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(data.data(), static_cast<std::streamsize>(data.size()));
+  if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
 int report_command_failure(std::string_view command, std::exception_ptr error) {

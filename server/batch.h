@@ -75,6 +75,11 @@ std::vector<std::filesystem::path> output_paths(const std::vector<BatchInput>& i
 /// any failed, 2 when the inputs, outputs or shard could not be set up.
 int run_batch(const BatchJob& job, const Endpoint& endpoint, std::ostream& progress);
 
+/// The whole file at `path`; throws std::runtime_error "cannot read <path>".
+std::string read_file(const std::filesystem::path& path);
+/// Writes `data` to `path` (replacing it); throws std::runtime_error "cannot write <path>".
+void write_file(const std::filesystem::path& path, const std::string& data);
+
 /// Prints "<command>: <kind>: <message> (at <pointer>)" on stderr for a one-shot command
 /// that failed with `error`, and returns its exit code: 1 for a sketchlift::Error (bad
 /// input, no solution, deadline), 2 for anything else.

@@ -4,14 +4,13 @@
 // {"joints": [...]}; DRAWING may also be a strokes JSON ({"strokes": [...]}).
 #include <CLI/CLI.hpp>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "api/build_canvas_endpoint.h"
 #include "core/errors.h"
+#include "server/batch.h"
 #include "server/commands.h"
 
 namespace sketchlift::server {
@@ -27,23 +26,15 @@ struct BuildCanvasJob {
   bool diagnostics = false;
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 /// The request body of the two files (docs/design/canvas.md "CLI").
 std::string request_body(const BuildCanvasJob& job) {
   nlohmann::json body;
-  const std::string drawing = slurp(job.drawing);
+  const std::string drawing = read_file(job.drawing);
   if (std::filesystem::path(job.drawing).extension() == ".json")
     body["drawing"] = nlohmann::json::parse(drawing);
   else
     body["drawing"]["svg"] = drawing;
-  const nlohmann::json skeleton = nlohmann::json::parse(slurp(job.skeleton));
+  const nlohmann::json skeleton = nlohmann::json::parse(read_file(job.skeleton));
   if (!skeleton.is_object() || !skeleton.contains("joints"))
     throw std::runtime_error(job.skeleton + " has no \"joints\" (expected the JSON of render-contours)");
   body["skeleton"]["joints"] = skeleton["joints"];
@@ -62,19 +53,11 @@ int run(const BuildCanvasJob& job) {
     const std::string path = job.output.empty()
                                  ? std::filesystem::path(job.drawing).stem().string() + "_canvas." + job.format
                                  : job.output;
-    std::ofstream file(path, std::ios::binary);
-    if (!file || !(file << out.body)) throw std::runtime_error("cannot write " + path);
+    write_file(path, out.body);
     std::cerr << "wrote " << path << "\n";
     return 0;
-  } catch (const Error& e) {
-    std::cerr << "build-canvas: " << e.kind() << ": " << e.what();
-    for (const auto& w : e.where())
-      if (!w.pointer.empty()) std::cerr << " (at " << w.pointer << ")";
-    std::cerr << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "build-canvas: " << e.what() << "\n";
-    return 2;
+  } catch (...) {
+    return report_command_failure("build-canvas", std::current_exception());
   }
 }
 

@@ -2,11 +2,9 @@
 // POST /v1/pose-from-gesture over files: the same api/ function as the server.
 #include <CLI/CLI.hpp>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "api/gltf_writer.h"
 #include "api/pose_from_gesture_endpoint.h"
@@ -28,14 +26,6 @@ struct PoseJob {
   bool diagnostics = false;
 };
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 int run(const PoseJob& job) {
   try {
     nlohmann::json body;
@@ -51,8 +41,7 @@ int run(const PoseJob& job) {
     context.default_max_seconds = job.deadline_seconds;
     context.max_seconds_cap = job.deadline_seconds;
     const api::Encoded out = api::pose_from_gesture_endpoint(body.dump(), "application/json", context);
-    std::ofstream file(job.output, std::ios::binary);
-    if (!file || !(file << out.body)) throw std::runtime_error("cannot write " + job.output);
+    write_file(job.output, out.body);
     std::cerr << "wrote " << job.output << " (" << out.content_type << ")\n";
     return 0;
   } catch (...) {

@@ -3,10 +3,8 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "api/contour_render.h"
 #include "api/gltf_reader.h"
@@ -28,19 +26,6 @@ struct RenderContoursJob {
   std::string output;
   std::string skeleton;
 };
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out || !(out << text)) throw std::runtime_error("cannot write " + path.string());
-}
 
 int run(const RenderContoursJob& job) {
   try {
