@@ -17,9 +17,7 @@ Encoded build_canvas_endpoint(std::string_view body, std::string_view content_ty
                               const RequestContext& context) {
   check_canvas_media_type(content_type);
   CanvasRequest request = parse_canvas_request(body, context.limits);
-  const double seconds = request.max_seconds
-                             ? std::min(*request.max_seconds, context.max_seconds_cap)
-                             : std::min(context.default_max_seconds, context.max_seconds_cap);
+  const double seconds = context.deadline_seconds(request.max_seconds);
   const Deadline deadline(seconds, context.cancel);
   request.options.on_stage = context.on_stage;
 

@@ -252,9 +252,7 @@ Encoded pose_from_gesture_endpoint(std::string_view body, std::string_view conte
     throw InvalidInput("/format", "pose-from-gesture answers json, glb or gltf, not obj");
   PoseRequest request = parse_pose_request(body, content_type, context.limits);
   const GltfRigNodes nodes = read_rig_nodes(request.rig_bytes, request.rig_is_glb, context.limits);
-  const double seconds = request.max_seconds
-                             ? std::min(*request.max_seconds, context.max_seconds_cap)
-                             : std::min(context.default_max_seconds, context.max_seconds_cap);
+  const double seconds = context.deadline_seconds(request.max_seconds);
   const Deadline deadline(seconds, context.cancel);
 
   gesture::PoseFromGestureOptions options;

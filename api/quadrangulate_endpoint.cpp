@@ -85,10 +85,7 @@ std::string response_json(const quad::Quadrangulation& q, double solve_ms, bool 
 Encoded quadrangulate_endpoint(std::string_view body, std::string_view content_type,
                                const RequestContext& context) {
   CurvesRequest request = parse_curves_body(body, content_type, context.limits);
-  // options.max_seconds replaces the server default, up to the server's cap.
-  const double seconds = request.max_seconds
-                             ? std::min(*request.max_seconds, context.max_seconds_cap)
-                             : std::min(context.default_max_seconds, context.max_seconds_cap);
+  const double seconds = context.deadline_seconds(request.max_seconds);
   const Deadline deadline(seconds, context.cancel);
   request.options.on_stage = context.on_stage;
 

@@ -2,6 +2,7 @@
 // it returns. The server and the CLI both fill a RequestContext, so a batch job and an
 // HTTP request run identical code.
 #pragma once
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <functional>
@@ -37,6 +38,12 @@ struct RequestContext {
   Limits limits;
   /// Called once per solver stage with its wall time (for /metrics); may be empty.
   std::function<void(std::string_view stage, double seconds)> on_stage;
+
+  /// The solve's time budget: the request's options.max_seconds when given, else the server
+  /// default, never above the server's cap.
+  double deadline_seconds(std::optional<double> requested) const {
+    return std::min(requested.value_or(default_max_seconds), max_seconds_cap);
+  }
 };
 
 /// An encoded response body.
