@@ -177,6 +177,9 @@ struct App::Impl {
   std::thread probe_thread;
   std::atomic<bool> draining{false};
   std::atomic<bool> cancel{false};
+  std::atomic<bool> listen_called{false};   ///< listen() has begun
+  std::atomic<bool> stop_requested{false};  ///< shutdown() has reached the listener stop
+  std::atomic<bool> listen_returned{false};  ///< the main listener's loop has ended
 };
 
 void App::Impl::configure() {
@@ -508,6 +511,7 @@ int App::bind() {
 int App::probe_port() const { return impl_->probe_bound; }
 
 bool App::listen() {
+  impl_->listen_called = true;
   httplib::Server& probes = impl_->probe_http;
   if (impl_->probe_bound >= 0) {
     impl_->probe_thread = std::thread([&probes] { probes.listen_after_bind(); });
@@ -515,7 +519,9 @@ bool App::listen() {
     for (int i = 0; i < 5000 && !probes.is_running(); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  const bool served = impl_->http.listen_after_bind();
+  // A shutdown() that came first has nothing to stop yet: do not start serving.
+  const bool served = impl_->stop_requested ? true : impl_->http.listen_after_bind();
+  impl_->listen_returned = true;
   impl_->http.finish_connections();
   if (impl_->probe_thread.joinable()) {
     probes.stop();
@@ -541,7 +547,22 @@ void App::shutdown() {
     impl_->cancel = true;
     impl_->admission.wait_idle(std::chrono::seconds(60));
   }
-  impl_->http.stop();
+  stop_listener();
+}
+
+// httplib's stop() does nothing before the accept loop runs, so a shutdown() that lands between
+// listen()'s start and the loop's would be lost and listen() would block for ever. Either
+// listen() sees stop_requested and never starts the loop, or this sees listen_called and
+// waits for the loop to run, then stops it once (a second stop() of a stopped loop asserts).
+void App::stop_listener() {
+  if (impl_->stop_requested.exchange(true) || !impl_->listen_called) return;
+  while (!impl_->listen_returned) {
+    if (impl_->http.is_running()) {
+      impl_->http.stop();
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
 const Metrics& App::metrics() const { return impl_->metrics; }

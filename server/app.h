@@ -39,6 +39,8 @@ class App {
   const Metrics& metrics() const;
 
  private:
+  void stop_listener();
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

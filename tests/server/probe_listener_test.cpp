@@ -4,6 +4,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <future>
+#include <thread>
 #include <vector>
 
 namespace sketchlift::server::testing {
@@ -70,6 +72,20 @@ TEST(ProbeListenerTest, ReadyzOnTheProbePortTurns503WhileDraining) {
   server.app().begin_drain();
   expect_problem(c.Get("/readyz"), 503, "overloaded");
   EXPECT_EQ(c.Get("/livez")->status, 200);
+}
+
+// A shutdown() at any moment of listen()'s start-up (here: at once, while listen() waits for
+// the probe listener) stops it: listen() returns within seconds each time.
+TEST(ProbeListenerTest, ShutdownRightAfterListenStartsIsNeverLost) {
+  for (int i = 0; i < 30; ++i) {
+    App app(probe_settings(), echo_endpoints());
+    ASSERT_GT(app.bind(), 0);
+    auto served = std::async(std::launch::async, [&app] { return app.listen(); });
+    if (i % 3 == 1) std::this_thread::sleep_for(std::chrono::microseconds(200 * i));
+    app.shutdown();
+    ASSERT_EQ(served.wait_for(10s), std::future_status::ready) << "attempt " << i;
+    EXPECT_TRUE(served.get());
+  }
 }
 
 // Issue 12: 200 slow connections on the main port, half trickling a header line every
