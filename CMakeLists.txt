@@ -22,6 +22,9 @@ option(SKETCHLIFT_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)"
 if(SKETCHLIFT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # Instrumented code runs several times slower: deadlines and the test clients' timeouts
+  # stretch by this factor so that the same tests pass (core/deadline.cpp, tests/server).
+  add_compile_definitions(SKETCHLIFT_TIME_SCALE=8)
 endif()
 if(SKETCHLIFT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -1,6 +1,9 @@
 # The two commands of the README. Both install what is missing, configure and build.
 #   make run    serve on $(HOST):$(PORT)
-#   make test   run every test (unit, API, in-process HTTP, end-to-end)
+#   make test   every test (unit, API, in-process HTTP, end-to-end), then the same tests
+#               built with clang, ASan and UBSan, then every libFuzzer target for
+#               CI_FUZZ_SECONDS each: the three steps below, in that order
+#   make test-plain      the tests in the RelWithDebInfo build only (the quick loop)
 #   make test-sanitize   the tests again, built with clang, ASan and UBSan (build-asan/)
 #   make fuzz            every libFuzzer target for FUZZ_SECONDS each (build-asan/)
 HOST ?= 127.0.0.1
@@ -10,14 +13,17 @@ BUILD_TYPE ?= RelWithDebInfo
 JOBS ?= $(shell nproc)
 SANITIZE_DIR ?= build-asan
 FUZZ_SECONDS ?= 60
-# The sanitizer pass skips the end-to-end tests that start whole servers or clones.
-SANITIZE_EXCLUDE ?= standalone_clone|nginx_front|openapi_contract|openapi_lint|k8s_manifests
+CI_FUZZ_SECONDS ?= 20
+# The sanitizer pass skips the end-to-end tests that start whole servers, clones or images,
+# and the two kinds of measurement that instrumentation changes: memory handed back by
+# glibc's allocator (ASan replaces it) and 100 ms latency bounds.
+SANITIZE_EXCLUDE ?= standalone_clone|nginx_front|openapi_contract|openapi_lint|k8s_manifests|runtime_image|MemoryAtRest|Within100ms
 # ccache hashes paths relative to the source root, and not the working directory, so a
 # second checkout below it (the standalone-clone test) reuses the objects of this one.
 export CCACHE_BASEDIR ?= $(CURDIR)
 export CCACHE_NOHASHDIR ?= 1
 
-.PHONY: all deps configure build run test test-sanitize fuzz bench clean
+.PHONY: all deps configure build run test test-plain test-sanitize fuzz bench clean
 
 all: build
 
@@ -35,7 +41,11 @@ build: configure
 run: build
 	./$(BUILD_DIR)/server/sketchlift serve --host $(HOST) --port $(PORT)
 
-test: build
+test: test-plain
+	$(MAKE) --no-print-directory test-sanitize
+	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=$(CI_FUZZ_SECONDS)
+
+test-plain: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --timeout 600
 
 $(SANITIZE_DIR)/build.ninja: deps CMakeLists.txt

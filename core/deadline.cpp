@@ -3,13 +3,19 @@
 #include <cmath>
 #include <limits>
 
+// Sanitizer builds run the same code several times slower, so CMake stretches every deadline
+// there by SKETCHLIFT_TIME_SCALE (README, "Sanitizers and fuzzers"); elsewhere it is 1.
+#ifndef SKETCHLIFT_TIME_SCALE
+#define SKETCHLIFT_TIME_SCALE 1
+#endif
+
 namespace sketchlift {
 
 Deadline::Deadline(double seconds, const std::atomic<bool>* cancel) : cancel_(cancel) {
   if (std::isfinite(seconds) && seconds > 0) {
     limited_ = true;
     end_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                              std::chrono::duration<double>(seconds));
+                              std::chrono::duration<double>(seconds * SKETCHLIFT_TIME_SCALE));
   }
 }
 

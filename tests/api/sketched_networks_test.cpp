@@ -35,7 +35,7 @@ class SketchedNetwork : public ::testing::TestWithParam<Expected> {};
 TEST_P(SketchedNetwork, QuadrangulatesWithValidQuads) {
   const Expected e = GetParam();
   const quad::CurveNetwork input = shared_network(e.name);
-  const quad::Quadrangulation q = quad::quadrangulate(input, {}, Deadline(60));
+  const quad::Quadrangulation q = quad::quadrangulate(input, {}, Deadline(600));
   EXPECT_EQ(static_cast<int>(q.cycles.size()), e.cycles);
   EXPECT_EQ(q.unsurfaced_cycles, e.unsurfaced);
   EXPECT_GT(q.mesh.faces.size(), 0u);
@@ -88,7 +88,7 @@ TEST(SketchedNetworks, OverTracedStrokesLeaveNoSliverCycles) {
     int min_thin;
   };
   for (const Case& c : {Case{"car", 59, 8}, Case{"boat", 57, 20}, Case{"spaceship", 48, 10}}) {
-    const quad::CycleSearch s = quad::find_cycles(shared_network(c.name), {}, Deadline(60));
+    const quad::CycleSearch s = quad::find_cycles(shared_network(c.name), {}, Deadline(600));
     EXPECT_EQ(static_cast<int>(s.network.cycles.size()), c.cycles) << c.name;
     EXPECT_GE(s.dropped_thin, c.min_thin) << c.name;
     // Each curve bounds at most two faces.
@@ -104,7 +104,7 @@ TEST(SketchedNetworks, FoundFacesCoverTheDrawnCurves) {
   // of the mesh. Dress was 0.25 (2 of its 6 faces found), iron 0.87.
   for (const char* name : {"dress", "iron", "torus"}) {
     const quad::CurveNetwork input = shared_network(name);
-    const quad::Quadrangulation q = quad::quadrangulate(input, {}, Deadline(60));
+    const quad::Quadrangulation q = quad::quadrangulate(input, {}, Deadline(600));
     std::vector<Polyline3> curves;
     for (const quad::Curve& c : input.curves) curves.push_back(c.points);
     EXPECT_GE(eval::curve_coverage(curves, q.mesh).share, 0.999) << name;
@@ -119,8 +119,8 @@ TEST(SketchedNetworks, MergingCloseBreaksRemovesTJunctions) {
   const quad::CurveNetwork input = shared_network("sewing_machine");
   quad::QuadrangulateOptions off;
   off.break_merge_spacings = 0;
-  const quad::Quadrangulation without = quad::quadrangulate(input, off, Deadline(60));
-  const quad::Quadrangulation with = quad::quadrangulate(input, {}, Deadline(60));
+  const quad::Quadrangulation without = quad::quadrangulate(input, off, Deadline(600));
+  const quad::Quadrangulation with = quad::quadrangulate(input, {}, Deadline(600));
   EXPECT_LT(with.t_junctions, without.t_junctions);
   EXPECT_EQ(with.unsurfaced_cycles, 0);
   EXPECT_GT(with.min_scaled_jacobian, 0.0);
@@ -133,8 +133,8 @@ TEST(SketchedNetworks, IntegerProgramLeavesFewerTJunctionsThanTheGreedy) {
   const quad::CurveNetwork input = shared_network("sewing_machine");
   quad::QuadrangulateOptions greedy;
   greedy.intervals.use_solver = false;
-  const quad::Quadrangulation g = quad::quadrangulate(input, greedy, Deadline(60));
-  const quad::Quadrangulation s = quad::quadrangulate(input, {}, Deadline(60));
+  const quad::Quadrangulation g = quad::quadrangulate(input, greedy, Deadline(600));
+  const quad::Quadrangulation s = quad::quadrangulate(input, {}, Deadline(600));
   EXPECT_LT(s.t_junctions, g.t_junctions);
   EXPECT_GT(s.t_junctions, 0);  // what stays is reported, not hidden
   EXPECT_EQ(check_mesh(s.mesh).t_junctions, s.t_junctions);

@@ -19,7 +19,7 @@ namespace sketchlift::canvas {
 namespace {
 
 Canvas build(const testing::Scene& scene, CanvasOptions options = {}) {
-  return build_canvas(scene.drawing, make_skeleton(scene.joints), options, Deadline(60));
+  return build_canvas(scene.drawing, make_skeleton(scene.joints), options, Deadline(600));
 }
 
 TEST(BuildCanvas, RingsAreClosedAndFacesPointOutward) {

@@ -27,6 +27,13 @@
 
 namespace sketchlift::server::testing {
 
+/// Sanitizer builds run several times slower (CMakeLists.txt): client timeouts stretch too.
+#ifdef SKETCHLIFT_TIME_SCALE
+inline constexpr int kTimeScale = SKETCHLIFT_TIME_SCALE;
+#else
+inline constexpr int kTimeScale = 1;
+#endif
+
 /// Settings for tests: any free port, quiet log unless SKETCHLIFT_TEST_LOG is set.
 inline Settings test_settings() {
   Settings s;
@@ -65,7 +72,7 @@ class TestServer {
   httplib::Client client() const {
     httplib::Client c("127.0.0.1", port_);
     c.set_connection_timeout(5);
-    c.set_read_timeout(20);
+    c.set_read_timeout(20 * kTimeScale);
     return c;
   }
 
