@@ -26,6 +26,8 @@
 //                       terminals decide the rest
 //        term_rank_mean, term_rank_max  unary-cost rank of the best near-truth location
 //                       of each terminal (the search tries the first 4)
+//        tn_*, gb_*, ch_*  E_match split by term (term_counters) for the near-truth
+//                       minimum, the global minimum and the chosen discrete embedding
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -159,6 +161,31 @@ double mean_error(const std::vector<gesture::Candidate>& joints, const StageCase
   return e / joints.size() / c.height;
 }
 
+/// E_match of `joints` split by term, with its coverage and overlaps, as counters
+/// `prefix`_un (unary), _len (C_l), _cf (C_cf), _cc (C_c), _ctr (the contour part of
+/// E(i, j)), _up (upright prior), _ang (C_n), _shared (bones on one contour), _cov, _ovl.
+void term_counters(benchmark::State& state, const std::string& prefix,
+                   const gesture::EmbeddingInput& input, const gesture::EmbeddingOptions& options,
+                   const std::vector<gesture::Candidate>& joints) {
+  const gesture::EnergyTerms t = gesture::matching_terms(input, joints);
+  gesture::Embedding e;
+  e.joints = joints;
+  gesture::evaluate_global(input, options, e);
+  const std::pair<const char*, double> values[] = {
+      {"_un", t.unary},   {"_len", t.length},  {"_cf", t.conformity},
+      {"_cc", t.consistency}, {"_ctr", t.contour}, {"_up", t.upright},
+      {"_ang", t.angle},  {"_shared", t.shared_bones}, {"_cov", e.coverage},
+      {"_ovl", e.overlaps}, {"_E", t.total}};
+  for (const auto& [name, v] : values) state.counters[prefix + name] = v;
+}
+
+std::vector<gesture::Candidate> labelled(const std::vector<gesture::NodeCandidates>& candidates,
+                                         const std::vector<int>& labels) {
+  std::vector<gesture::Candidate> out;
+  for (size_t n = 0; n < labels.size(); ++n) out.push_back(candidates[n].list[labels[n]]);
+  return out;
+}
+
 /// The discrete embedding: solution space, E_match and the terminal search against the truth.
 void embedding_measures(benchmark::State& state, const StageCase& c) {
   const gesture::GestureSkeleton& s = c.result.skeleton;
@@ -211,8 +238,13 @@ void embedding_measures(benchmark::State& state, const StageCase& c) {
   state.counters["e_chosen"] = discrete.energy;
   state.counters["cov_chosen"] = discrete.coverage;
   const gesture::TreeMrf mrf = gesture::matching_mrf(input);
-  state.counters["e_best"] = gesture::solve_tree_mrf(mrf).energy;
-  state.counters["e_truth_near"] = gesture::solve_tree_mrf(mrf, allowed).energy;
+  const gesture::MrfSolution global = gesture::solve_tree_mrf(mrf);
+  const gesture::MrfSolution near_truth = gesture::solve_tree_mrf(mrf, allowed);
+  state.counters["e_best"] = global.energy;
+  state.counters["e_truth_near"] = near_truth.energy;
+  term_counters(state, "tn", input, c.options.embedding, labelled(candidates, near_truth.labels));
+  term_counters(state, "gb", input, c.options.embedding, labelled(candidates, global.labels));
+  term_counters(state, "ch", input, c.options.embedding, discrete.joints);
   // Thesis 5.5.5: with the terminals placed right, E_match places the other joints.
   std::vector<std::vector<int>> terminals_fixed(s.nodes());
   double rank_sum = 0.0, rank_max = 0.0;

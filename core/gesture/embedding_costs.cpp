@@ -44,22 +44,25 @@ double angle_at(const Vec2& centre, const Vec2& a, const Vec2& b) {
   return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
 }
 
-double bone_cost(const CostContext& c, const Candidate& a, const Candidate& b, double length) {
-  if (orientation_violated(a, b)) return std::numeric_limits<double>::infinity();
+BoneTerms bone_terms(const CostContext& c, const Candidate& a, const Candidate& b, double length) {
+  BoneTerms t;
+  if (orientation_violated(a, b)) {
+    t.total = std::numeric_limits<double>::infinity();
+    return t;
+  }
   const double sigma = c.sigma();
   const double drawn = (a.position - b.position).norm();
   const double dl = drawn - length;
-  double c_l = 0.0;
   if (c.options.additive_length) {
     const double s = drawn > length ? sigma / 3.0 : c.options.foreshortening_sigma * sigma;
-    c_l = std::min(c.options.max_length_cost, dl * dl / (2 * s * s));
+    t.length = std::min(c.options.max_length_cost, dl * dl / (2 * s * s));
   } else {
     const double s = drawn > length ? sigma / 3.0 : sigma;
-    c_l = 1.0 - std::exp(-dl * dl / (2 * s * s));
+    t.length = 1.0 - std::exp(-dl * dl / (2 * s * s));
   }
 
   const bool shared = a.contour >= 0 && a.contour == b.contour;
-  double c_cf = 1.0;
+  t.conformity = 1.0;
   if (shared) {
     const ContourSample& sa = c.samples->samples[a.sample];
     const ContourSample& sb = c.samples->samples[b.sample];
@@ -67,20 +70,26 @@ double bone_cost(const CostContext& c, const Candidate& a, const Candidate& b, d
       const double arc = c.samples->arc_between(a.sample, b.sample);
       const double chord = (sa.point - sb.point).norm();
       const double d = arc - chord;
-      c_cf = 1.0 - std::exp(-d * d / (2 * sigma * sigma));
+      t.conformity = 1.0 - std::exp(-d * d / (2 * sigma * sigma));
     } else {
-      c_cf = 0.0;
+      t.conformity = 0.0;
     }
   }
-  double c_c = shared ? 0.0 : 1.0;
-  if (c_c == 0.0 && drawn > 1e-12) {
+  t.consistency = shared ? 0.0 : 1.0;
+  if (t.consistency == 0.0 && drawn > 1e-12) {
     const Vec2 d = (b.position - a.position) / drawn;
-    if (!c.strokes->ray_hits(a.position, d, drawn).empty()) c_c = 1.0;
+    if (!c.strokes->ray_hits(a.position, d, drawn).empty()) t.consistency = 1.0;
   }
-  const double contour = 1.0 - (1.0 - c_cf) * (1.0 - c.options.consistency_weight * c_c);
-  return c.options.additive_length ? contour + c_l
-                                   : 1.0 - (1.0 - c_l) * (1.0 - c_cf) *
-                                               (1.0 - c.options.consistency_weight * c_c);
+  const double wc = c.options.consistency_weight;
+  const double contour = 1.0 - (1.0 - t.conformity) * (1.0 - wc * t.consistency);
+  t.total = c.options.additive_length
+                ? contour + t.length
+                : 1.0 - (1.0 - t.length) * (1.0 - t.conformity) * (1.0 - wc * t.consistency);
+  return t;
+}
+
+double bone_cost(const CostContext& c, const Candidate& a, const Candidate& b, double length) {
+  return bone_terms(c, a, b, length).total;
 }
 
 double upright_cost(const CostOptions& o, const Candidate& a, const Candidate& b, double bind_up) {

@@ -82,6 +82,15 @@ bool orientation_violated(const Candidate& a, const Candidate& b);
 ///  - C_c: 1 when the bone crosses a stroke or the two originating contours differ.
 double bone_cost(const CostContext& c, const Candidate& a, const Candidate& b, double length);
 
+/// The parts of bone_cost, for diagnostics: C_l, C_cf, C_c and their combination E(i, j).
+struct BoneTerms {
+  double length = 0.0;       ///< C_l
+  double conformity = 0.0;   ///< C_cf
+  double consistency = 0.0;  ///< C_c (0 or 1)
+  double total = 0.0;        ///< E(i, j) = bone_cost; +infinity when orientation_violated
+};
+BoneTerms bone_terms(const CostContext& c, const Candidate& a, const Candidate& b, double length);
+
 /// The upright prior of CostOptions::upright_weight for the bone a -> b whose bind vector's
 /// vertical share (model up, unit bone) is `bind_up` in [-1, 1].
 double upright_cost(const CostOptions& o, const Candidate& a, const Candidate& b, double bind_up);

@@ -111,22 +111,38 @@ TreeMrf matching_mrf(const EmbeddingInput& input, const Deadline* deadline) {
   return mrf;
 }
 
-double matching_energy(const EmbeddingInput& input, const std::vector<Candidate>& j) {
+EnergyTerms matching_terms(const EmbeddingInput& input, const std::vector<Candidate>& j) {
   const GestureSkeleton& s = *input.skeleton;
-  double e = 0.0;
+  const CostOptions& o = input.costs.options;
+  EnergyTerms t;
   for (int i = 0; i < s.nodes(); ++i) {
-    e += j[i].unary;
+    t.unary += j[i].unary;
     const int p = s.node_parent[i];
     if (p < 0) continue;
-    e += bone_cost(input.costs, j[p], j[i], s.node_length[i] * input.scale) +
-         upright_cost(input.costs.options, j[p], j[i], bind_up(s, i));
+    const BoneTerms b = bone_terms(input.costs, j[p], j[i], s.node_length[i] * input.scale);
+    if (!std::isfinite(b.total)) {
+      t.total = kInf;
+      return t;
+    }
+    t.length += b.length;
+    t.conformity += b.conformity;
+    t.consistency += b.consistency;
+    t.contour += 1.0 - (1.0 - b.conformity) * (1.0 - o.consistency_weight * b.consistency);
+    t.shared_bones += j[p].contour >= 0 && j[p].contour == j[i].contour ? 1 : 0;
+    const double up = upright_cost(o, j[p], j[i], bind_up(s, i));
+    t.upright += up;
+    t.total += b.total + up;
     const int g = s.node_parent[p];
     if (g < 0) continue;
     const double gamma = angle_at(j[p].position, j[g].position, j[i].position);
-    e += angle_cost(gamma, bind_angle(s, g, p, i), shares_contour(j[g], j[p], j[i]),
-                    input.costs.options);
+    t.angle += angle_cost(gamma, bind_angle(s, g, p, i), shares_contour(j[g], j[p], j[i]), o);
   }
-  return e;
+  t.total += t.unary + t.angle;
+  return t;
+}
+
+double matching_energy(const EmbeddingInput& input, const std::vector<Candidate>& j) {
+  return matching_terms(input, j).total;
 }
 
 void evaluate_global(const EmbeddingInput& input, const EmbeddingOptions& options, Embedding& e) {

@@ -55,6 +55,15 @@ TreeMrf matching_mrf(const EmbeddingInput& input, const Deadline* deadline = nul
 /// E_match of an embedding given directly as locations (e.g. a permutation).
 double matching_energy(const EmbeddingInput& input, const std::vector<Candidate>& joints);
 
+/// E_match split by term (sums over the skeleton), for diagnostics. `total` is
+/// matching_energy; `contour` is the bones' 1 - (1 - C_cf)(1 - W_c C_c) part of E(i, j).
+struct EnergyTerms {
+  double unary = 0.0, length = 0.0, conformity = 0.0, consistency = 0.0, contour = 0.0;
+  double upright = 0.0, angle = 0.0, total = 0.0;
+  int shared_bones = 0;  ///< bones whose end-joints originate on one contour
+};
+EnergyTerms matching_terms(const EmbeddingInput& input, const std::vector<Candidate>& joints);
+
 /// Coverage and overlaps of `e` (fills those fields).
 void evaluate_global(const EmbeddingInput& input, const EmbeddingOptions& options, Embedding& e);
 
