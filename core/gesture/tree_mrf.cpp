@@ -1,6 +1,7 @@
 // core/gesture/tree_mrf.cpp
 #include "core/gesture/tree_mrf.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "core/deadline.h"
@@ -41,16 +42,27 @@ MrfSolution solve_tree_mrf(const TreeMrf& mrf, const std::vector<std::vector<int
       }
     for (int c : children[i]) {
       const int kc = static_cast<int>(allowed[c].size());
+      // Per label b of i: the child's labels by increasing message; as ternary >= 0, the
+      // scan for (a, b) stops at the first message above the best sum found.
+      std::vector<std::vector<int>> by_cost(ki);
+      for (int b = 0; b < ki; ++b) {
+        for (int k = 0; k < kc; ++k)
+          if (message[c](b, k) < kInf) by_cost[b].push_back(k);
+        std::sort(by_cost[b].begin(), by_cost[b].end(), [&](int x, int y) {
+          const double mx = message[c](b, x), my = message[c](b, y);
+          return mx < my || (mx == my && x < y);
+        });
+      }
       Eigen::MatrixXi arg(kp, ki);
       for (int a = 0; a < kp; ++a)
         for (int b = 0; b < ki; ++b) {
           double best = kInf;
           int best_k = 0;
-          for (int k = 0; k < kc; ++k) {
+          for (int k : by_cost[b]) {
             double e = message[c](b, k);
-            if (e >= best) continue;
+            if (e > best) break;
             if (p >= 0 && mrf.ternary) e += mrf.ternary(c, allowed[p][a], allowed[i][b], allowed[c][k]);
-            if (e < best) { best = e; best_k = k; }
+            if (e < best || (e == best && k < best_k)) { best = e; best_k = k; }
           }
           m(a, b) += best;
           arg(a, b) = best_k;

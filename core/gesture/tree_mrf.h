@@ -29,8 +29,11 @@ struct MrfSolution {
 };
 
 /// The exact minimiser over the labels allowed per node (`allowed[i]`, indices into
-/// unary[i]; empty `allowed` = all labels). O(sum over nodes of K_grandparent K_parent K_node).
-/// Ties go to the lowest label. Checks `deadline` per node.
+/// unary[i]; empty `allowed` = all labels). O(sum over nodes of K_grandparent K_parent K_node)
+/// at worst; each child's labels are scanned by increasing subtree energy and the scan stops
+/// once that energy alone exceeds the best found, so with ternary costs in [0, 1] only the
+/// labels within 1 of the child's best are visited. Ties go to the lowest label. Checks
+/// `deadline` per node.
 /// \pre every ternary value is >= 0 (used to prune).
 MrfSolution solve_tree_mrf(const TreeMrf& mrf, const std::vector<std::vector<int>>& allowed = {},
                            const Deadline* deadline = nullptr);
