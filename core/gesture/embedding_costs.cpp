@@ -55,7 +55,8 @@ BoneTerms bone_terms(const CostContext& c, const Candidate& a, const Candidate& 
   const double dl = drawn - length;
   if (c.options.additive_length) {
     const double s = drawn > length ? sigma / 3.0 : c.options.foreshortening_sigma * sigma;
-    t.length = std::min(c.options.max_length_cost, dl * dl / (2 * s * s));
+    t.length = std::min(drawn > length ? c.options.stretch_cap : c.options.max_length_cost,
+                        dl * dl / (2 * s * s));
   } else {
     const double s = drawn > length ? sigma / 3.0 : sigma;
     t.length = 1.0 - std::exp(-dl * dl / (2 * s * s));

@@ -36,6 +36,7 @@ struct CostOptions {
   /// from a leg at the root, whose sibling triplets the exact DP does not score.
   double upright_weight = 1.0;
   double max_length_cost = 9.0;
+  double stretch_cap = 9.0;
   double angle_sigma_shared = M_PI / 3;  ///< sigma_a when the three joints share a contour (5.5.3)
   double angle_sigma_other = M_PI / 6;   ///< sigma_a otherwise
 };

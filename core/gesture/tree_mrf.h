@@ -38,6 +38,20 @@ struct MrfSolution {
 MrfSolution solve_tree_mrf(const TreeMrf& mrf, const std::vector<std::vector<int>>& allowed = {},
                            const Deadline* deadline = nullptr);
 
+/// The min-marginals of one node: for each label allowed for `node`, the least energy of a
+/// labelling that gives the node that label, and such a labelling (thesis 5.5.5: every
+/// placement of one terminal scored by the exact E_match of the rest at once). The upward
+/// pass of solve_tree_mrf plus a downward pass along the root-to-node path only.
+struct NodeMarginals {
+  std::vector<int> labels;     ///< the node's allowed labels
+  std::vector<double> energy;  ///< per entry of `labels`; +infinity when none is finite
+  /// The labelling attaining energy[k] (k indexes `labels`).
+  std::function<std::vector<int>(int k)> labelling;
+};
+NodeMarginals node_min_marginals(const TreeMrf& mrf, int node,
+                                 const std::vector<std::vector<int>>& allowed = {},
+                                 const Deadline* deadline = nullptr);
+
 /// E(labels) evaluated directly.
 double mrf_energy(const TreeMrf& mrf, const std::vector<int>& labels);
 

@@ -90,5 +90,41 @@ TEST(TreeMrf, AllowedLabelsRestrictTheMinimum) {
   EXPECT_NEAR(s.energy, best, 1e-12);
 }
 
+TEST(TreeMrf, MinMarginalsOfEveryNodeEqualBruteForceWithThatNodeFixed) {
+  std::mt19937 rng(23);
+  for (int trial = 0; trial < 120; ++trial) {
+    const int n = 2 + trial % 7;
+    const TreeMrf mrf = random_mrf(rng, n);
+    std::vector<std::vector<int>> allowed(n);
+    if (trial % 3 == 0) allowed[n - 1] = {0};  // a restriction elsewhere in the tree
+    for (int node = 0; node < n; ++node) {
+      const NodeMarginals m = node_min_marginals(mrf, node, allowed);
+      ASSERT_EQ(m.labels.size(), m.energy.size());
+      for (size_t k = 0; k < m.labels.size(); ++k) {
+        double best = std::numeric_limits<double>::infinity();
+        std::vector<int> l(n, 0);
+        std::function<void(int)> go = [&](int i) {
+          if (i == n) { best = std::min(best, mrf_energy(mrf, l)); return; }
+          for (int a = 0; a < static_cast<int>(mrf.unary[i].size()); ++a) {
+            if (i == node && a != m.labels[k]) continue;
+            if (!allowed[i].empty() && a != allowed[i][0]) continue;
+            l[i] = a;
+            go(i + 1);
+          }
+        };
+        go(0);
+        if (std::isinf(best)) {
+          EXPECT_TRUE(std::isinf(m.energy[k])) << "trial " << trial << " node " << node;
+          continue;
+        }
+        EXPECT_NEAR(m.energy[k], best, 1e-12) << "trial " << trial << " node " << node;
+        const std::vector<int> labels = m.labelling(static_cast<int>(k));
+        EXPECT_EQ(labels[node], m.labels[k]);
+        EXPECT_NEAR(mrf_energy(mrf, labels), best, 1e-12) << "trial " << trial << " node " << node;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sketchlift::gesture
