@@ -184,102 +184,87 @@ void evaluate_global(const EmbeddingInput& input, const EmbeddingOptions& option
     }
 }
 
+namespace {
+
+/// The acceptance order of 5.5.5: an embedding meeting the coverage without overlaps beats
+/// one that does not; then the lower E_match + overlap penalty + coverage shortfall.
+bool better(const Embedding& a, bool a_ok, const Embedding& b, bool b_ok,
+            const EmbeddingOptions& o) {
+  if (a_ok != b_ok) return a_ok;
+  auto key = [&](const Embedding& e) {
+    return e.score() + o.coverage_weight * std::max(0.0, o.min_coverage - e.coverage);
+  };
+  return key(a) < key(b);
+}
+
+}  // namespace
+
 Embedding embed_skeleton(const EmbeddingInput& input, const EmbeddingOptions& options,
                          const Deadline* deadline) {
   const GestureSkeleton& s = *input.skeleton;
   const auto& cand = *input.candidates;
   const TreeMrf mrf = matching_mrf(input, deadline);
   const double eps = input.costs.samples->epsilon;
-
   std::vector<int> terminals;
   for (int i = 1; i < s.nodes(); ++i)
     if (s.terminal(i)) terminals.push_back(i);
-  // Per terminal: its best tangent locations, then -1 = occluded (grid locations only).
-  std::vector<std::vector<int>> choices(terminals.size());
-  std::vector<std::vector<double>> choice_cost(terminals.size());
-  for (size_t t = 0; t < terminals.size(); ++t) {
-    const NodeCandidates& nc = cand[terminals[t]];
-    for (int k = 0; k < std::min(nc.grid_begin, options.terminal_choices); ++k) {
-      choices[t].push_back(k);
-      choice_cost[t].push_back(nc.list[k].unary);
-    }
-    choices[t].push_back(-1);
-    choice_cost[t].push_back(1.0);
-  }
-  using Tuple = std::vector<int>;
-  auto tuple_cost = [&](const Tuple& x) {
-    double c = 0.0;
-    for (size_t t = 0; t < x.size(); ++t) c += choice_cost[t][x[t]];
-    return c;
-  };
-  auto terminals_overlap = [&](const Tuple& x) {
-    for (size_t a = 0; a < x.size(); ++a)
-      for (size_t b = a + 1; b < x.size(); ++b) {
-        const int ca = choices[a][x[a]], cb = choices[b][x[b]];
-        if (ca < 0 || cb < 0) continue;
-        if ((cand[terminals[a]].list[ca].position - cand[terminals[b]].list[cb].position).norm() <
-            2 * eps)
-          return true;
-      }
-    return false;
-  };
-  using Entry = std::pair<double, Tuple>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-  std::set<Tuple> seen;
-  const Tuple first(terminals.size(), 0);
-  queue.emplace(tuple_cost(first), first);
-  seen.insert(first);
-  std::vector<Tuple> deferred;
 
-  Embedding best;
-  best.energy = kInf;
-  bool best_ok = false;
   int tried = 0;
-  auto try_tuple = [&](const Tuple& x) {
-    std::vector<std::vector<int>> allowed(s.nodes());
-    for (size_t t = 0; t < x.size(); ++t) {
-      const int c = choices[t][x[t]];
-      const NodeCandidates& nc = cand[terminals[t]];
-      if (c >= 0) allowed[terminals[t]] = {c};
-      else
-        for (int k = nc.grid_begin; k < static_cast<int>(nc.list.size()); ++k)
-          allowed[terminals[t]].push_back(k);
-    }
-    const MrfSolution sol = solve_tree_mrf(mrf, allowed, deadline);
-    ++tried;
-    if (!std::isfinite(sol.energy)) return;
+  auto make = [&](const std::vector<int>& labels, double energy) {
     Embedding e;
-    for (int i = 0; i < s.nodes(); ++i) e.joints.push_back(cand[i].list[sol.labels[i]]);
-    e.energy = sol.energy;
+    for (int i = 0; i < s.nodes(); ++i) e.joints.push_back(cand[i].list[labels[i]]);
+    e.energy = energy;
     evaluate_global(input, options, e);
-    const bool ok = e.coverage >= options.min_coverage && e.overlaps == 0;
-    if ((ok && !best_ok) || (ok == best_ok && e.score() < best.score())) {
-      best = std::move(e);
-      best_ok = ok;
-    }
+    ++tried;
+    return e;
   };
-  // The unrestricted minimum of E_match first (every terminal free), then the assignments.
-  try_tuple(Tuple{});
-  while (!queue.empty() && tried < options.max_assignments) {
-    Tuple x = queue.top().second;
-    queue.pop();
-    for (size_t t = 0; t < x.size(); ++t) {
-      if (x[t] + 1 >= static_cast<int>(choices[t].size())) continue;
-      Tuple y = x;
-      ++y[t];
-      if (seen.insert(y).second) queue.emplace(tuple_cost(y), y);
-    }
-    if (terminals_overlap(x)) {
-      deferred.push_back(std::move(x));
-      continue;
-    }
-    try_tuple(x);
-  }
-  for (size_t k = 0; k < deferred.size() && tried < options.max_assignments; ++k)
-    try_tuple(deferred[k]);
-  if (!std::isfinite(best.energy))
+  auto ok = [&](const Embedding& e) {
+    return e.coverage >= options.min_coverage && e.overlaps == 0;
+  };
+  // The unrestricted minimum of E_match first (every terminal free).
+  const MrfSolution free = solve_tree_mrf(mrf, {}, deadline);
+  if (!std::isfinite(free.energy))
     throw Unsolvable("/drawing", "no embedding of the skeleton on the drawing satisfies the "
                                  "contour orientation constraints");
+  std::vector<int> labels = free.labels;
+  Embedding best = make(labels, free.energy);
+  bool best_ok = ok(best);
+  // Terminal by terminal, the others held: every placement of the terminal scored at once by
+  // the exact E_match of the rest (min-marginals); the best few distinct placements are
+  // embedded and judged by coverage and overlaps.
+  for (int sweep = 0; sweep < options.sweeps; ++sweep) {
+    bool changed = false;
+    for (int t : terminals) {
+      std::vector<std::vector<int>> allowed(s.nodes());
+      for (int u : terminals)
+        if (u != t) allowed[u] = {labels[u]};
+      const NodeMarginals m = node_min_marginals(mrf, t, allowed, deadline);
+      std::vector<int> order(m.labels.size());
+      for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+      std::stable_sort(order.begin(), order.end(),
+                       [&](int x, int y) { return m.energy[x] < m.energy[y]; });
+      std::vector<Vec2> spots;
+      for (int k : order) {
+        if (static_cast<int>(spots.size()) >= options.terminal_choices) break;
+        if (!std::isfinite(m.energy[k])) break;
+        const Vec2 at = cand[t].list[m.labels[k]].position;
+        bool near = false;
+        for (const Vec2& q : spots) near = near || (q - at).norm() < options.spot_apart * eps;
+        if (near) continue;
+        spots.push_back(at);
+        const std::vector<int> l = m.labelling(k);
+        Embedding e = make(l, m.energy[k]);
+        const bool e_ok = ok(e);
+        if (better(e, e_ok, best, best_ok, options)) {
+          best = std::move(e);
+          best_ok = e_ok;
+          changed = changed || l != labels;
+          labels = l;
+        }
+      }
+    }
+    if (!changed) break;
+  }
   best.assignments_tried = tried;
   return best;
 }

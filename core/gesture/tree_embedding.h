@@ -17,13 +17,22 @@ class Deadline;
 namespace sketchlift::gesture {
 
 struct EmbeddingOptions {
-  /// Tangent locations considered per terminal in the assignment enumeration (besides
-  /// "occluded"). Ours: the thesis finds about a dozen below-maximum ones.
-  int terminal_choices = 4;
-  /// Terminal assignments tried before the best one found is taken. Ours (the bound).
-  int max_assignments = 4;
+  /// Placements of a terminal embedded and judged per search step: the best by exact
+  /// E_match of the rest (min-marginals), at least spot_apart * epsilon apart. Ours: the
+  /// thesis enumerates the terminals' below-maximum placements in unary order, about a
+  /// dozen each on its drawings; here a terminal has dozens and its true placement ranks
+  /// up to 64th by unary cost.
+  int terminal_choices = 8;
+  double spot_apart = 2.0;
+  /// Passes over the terminals (each re-places every terminal with the others held);
+  /// stops early when a pass changes nothing. Ours (the bound).
+  int sweeps = 2;
   double overlap_penalty = 10.0;  ///< thesis 5.5.4
   double min_coverage = 0.85;     ///< thesis 5.5.4
+  /// Between two embeddings that both miss the coverage or overlap: the cost per unit of
+  /// coverage below min_coverage added to E_match + overlap penalty (1 per percentage
+  /// point). Ours: the thesis' coverage is a stopping test; a greedy search needs a slope.
+  double coverage_weight = 100.0;
   /// A contour sample is covered when it lies within this many joint radii (plus epsilon) of
   /// an embedded bone or joint. Ours: the thesis' contour-segment association, as a distance.
   double coverage_radii = 1.0;
@@ -44,7 +53,7 @@ struct Embedding {
   double energy = 0.0;             ///< E_match (eq. 5.4)
   double coverage = 0.0;           ///< fraction of contour samples covered
   int overlaps = 0;                ///< same-side contour overlaps of disjoint bones
-  int assignments_tried = 0;
+  int assignments_tried = 0;      ///< embeddings judged by coverage and overlaps
   double overlap_penalty = 10.0;   ///< set by evaluate_global from the options
   double score() const { return energy + overlap_penalty * overlaps; }
 };
