@@ -58,6 +58,19 @@ ContourSamples contour_samples(const Drawing& drawing, const ContourSampleOption
   }
   out.stroke_contour.resize(n);
   for (int s = 0; s < n; ++s) out.stroke_contour[s] = uf.find(s);
+  const double touch = options.touch_fraction * out.epsilon;
+  if (touch > 0)
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b) {
+        if (drawing.closed[a] || drawing.closed[b] || drawing.strokes[a].empty() ||
+            drawing.strokes[b].empty())
+          continue;
+        for (const Vec2& p : {drawing.strokes[a].front(), drawing.strokes[a].back()})
+          for (const Vec2& q : {drawing.strokes[b].front(), drawing.strokes[b].back()})
+            if ((p - q).norm() <= touch) uf.unite(a, b);
+      }
+  out.stroke_chain.resize(n);
+  for (int s = 0; s < n; ++s) out.stroke_chain[s] = uf.find(s);
 
   out.stroke_samples.resize(n);
   out.stroke_length.resize(n);
@@ -73,6 +86,7 @@ ContourSamples contour_samples(const Drawing& drawing, const ContourSampleOption
       c.stroke = s;
       c.s = sampled.s[k];
       c.contour = out.stroke_contour[s];
+      c.chain = out.stroke_chain[s];
       out.stroke_samples[s].push_back(static_cast<int>(out.samples.size()));
       out.samples.push_back(c);
       out.points.push_back(c.point);

@@ -13,6 +13,10 @@ namespace sketchlift::gesture {
 struct ContourSampleOptions {
   double epsilon_fraction = 0.02;  ///< epsilon = this * bbox diagonal (thesis 5.4: 2% of the bbox)
   double gestalt_degrees = 18.0;   ///< thesis 5.4 / [55]
+  /// Strokes whose ends lie within this * epsilon of each other belong to one chain (see
+  /// ContourSample::chain); 0 = chains are the bridged contours. Ours: an outline drawn in
+  /// one stroke by hand arrives split at every junction when rendered or traced.
+  double touch_fraction = 0.5;
 };
 
 struct ContourSample {
@@ -21,6 +25,10 @@ struct ContourSample {
   int stroke = -1;
   double s = 0.0;               ///< arc length on the stroke
   int contour = -1;             ///< bridged contour id (smallest stroke index in it)
+  /// Bridged contours joined where their strokes' ends touch (a drawn outline split at a
+  /// junction): the "same contour" of the consistency cost C_c. Sides are only consistent
+  /// within `contour`, so the orientation constraint keeps using that.
+  int chain = -1;
 };
 
 struct ContourSamples {
@@ -33,6 +41,7 @@ struct ContourSamples {
   std::vector<double> stroke_length;
   std::vector<bool> closed;
   std::vector<int> stroke_contour;  ///< bridged contour of each stroke
+  std::vector<int> stroke_chain;    ///< chain of each stroke (ContourSample::chain)
   int bridges = 0;                  ///< Gestalt bridges found
 
   /// Arc length between two samples of the same stroke (the shorter way round when closed).

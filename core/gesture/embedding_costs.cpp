@@ -76,7 +76,9 @@ BoneTerms bone_terms(const CostContext& c, const Candidate& a, const Candidate& 
       t.conformity = 0.0;
     }
   }
-  t.consistency = shared ? 0.0 : 1.0;
+  const bool chained = shared || (a.chain >= 0 && a.chain == b.chain);
+  if (chained && !shared) t.conformity = 0.0;  // joined at a touch: straight, like a bridge
+  t.consistency = chained ? 0.0 : 1.0;
   if (t.consistency == 0.0 && drawn > 1e-12) {
     const Vec2 d = (b.position - a.position) / drawn;
     if (!c.strokes->ray_hits(a.position, d, drawn).empty()) t.consistency = 1.0;

@@ -25,10 +25,11 @@ struct CostOptions {
   /// every visibility change most bones share none, and the product let the skeleton
   /// collapse; the sum keeps the length preference in force.
   bool additive_length = true;
-  /// With additive_length, C_l = min(max_length_cost, (l' - l)^2 / 2 s^2), s = sigma / 3 when
-  /// stretched (thesis) and foreshortening_sigma * sigma when foreshortened. Ours: a
-  /// saturating C_l (at most 1, like eq. 5.2) ties a collapsed bone with a correct bone
-  /// that shares no contour.
+  /// With additive_length, C_l = min(cap, (l' - l)^2 / 2 s^2): when stretched s = sigma / 3
+  /// and cap = stretch_cap (thesis eq. 5.2 saturates at 1: stretch comes from artist error
+  /// and from the epsilon-discrete locations, which are up to 2-4% of the height off);
+  /// when foreshortened s = foreshortening_sigma * sigma and cap = max_length_cost (ours:
+  /// a C_l of at most 1 ties a collapsed bone with a correct bone that shares no contour).
   double foreshortening_sigma = 2.0;
   /// Weight of the upright prior: a bone drawn pointing up where its bind bone points down
   /// (or the reverse) pays upright_weight * |cos| of the reversal times the bind bone's
@@ -36,7 +37,7 @@ struct CostOptions {
   /// from a leg at the root, whose sibling triplets the exact DP does not score.
   double upright_weight = 1.0;
   double max_length_cost = 9.0;
-  double stretch_cap = 9.0;
+  double stretch_cap = 1.0;
   double angle_sigma_shared = M_PI / 3;  ///< sigma_a when the three joints share a contour (5.5.3)
   double angle_sigma_other = M_PI / 6;   ///< sigma_a otherwise
 };
@@ -48,6 +49,7 @@ struct Candidate {
   int sample = -1;          ///< originating contour sample, -1 for a grid location
   int side = 0;             ///< +1 left / -1 right of the sample's oriented contour, 0 grid
   int contour = -1;         ///< bridged contour of the originating sample, -1 grid
+  int chain = -1;           ///< chain of the originating sample (ContourSample::chain), -1 grid
   double unary = 1.0;       ///< C(i, P), eq. 5.1 (1 for grid locations)
   std::vector<int> aligned; ///< contour samples aligned with the circle (the set S of 5.5.2)
 };

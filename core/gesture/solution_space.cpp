@@ -72,6 +72,7 @@ std::vector<NodeCandidates> solution_space(const CostContext& costs,
           c.sample = static_cast<int>(i);
           c.side = side;
           c.contour = cs.samples[i].contour;
+          c.chain = cs.samples[i].chain;
           c.unary = circle_alignment(costs, c.position, r, terminal, &c.aligned);
           if (c.unary < 1.0) tangent.push_back(std::move(c));
         }

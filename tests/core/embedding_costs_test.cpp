@@ -135,6 +135,75 @@ TEST(BoneCost, StretchingCostsMoreThanForeshortening) {
   EXPECT_GT(shortened, 0.01);
 }
 
+TEST(BoneCost, StretchSaturatesAtOneWhileForeshorteningKeepsGrowing) {
+  Drawing d;
+  d.strokes.push_back({Vec2(0, 0), Vec2(200, 0)});
+  d.closed.push_back(false);
+  Fixture f(d);
+  const auto& on = f.samples.stroke_samples[0];
+  auto at = [&](int sample) {
+    Candidate c;
+    c.sample = sample;
+    c.side = 1;
+    c.contour = f.samples.samples[sample].contour;
+    c.chain = f.samples.samples[sample].chain;
+    c.position = f.samples.samples[sample].point + 10.0 * f.samples.samples[sample].normal;
+    return c;
+  };
+  const Candidate a = at(on[on.size() / 4]), b = at(on[3 * on.size() / 4]);
+  const double drawn = (a.position - b.position).norm();
+  const double sigma = f.c.sigma();
+  // Drawn 2 sigma longer than the bone: (2 sigma)^2 / 2 (sigma / 3)^2 = 18, capped at 1.
+  EXPECT_NEAR(bone_terms(f.c, a, b, drawn - 2 * sigma).length, 1.0, 1e-12);
+  // Drawn 2 sigma shorter: (2 sigma)^2 / 2 (2 sigma)^2 = 0.5; 6 sigma shorter: 4.5.
+  EXPECT_NEAR(bone_terms(f.c, a, b, drawn + 2 * sigma).length, 0.5, 1e-9);
+  EXPECT_NEAR(bone_terms(f.c, a, b, drawn + 6 * sigma).length, 4.5, 1e-9);
+  // On one straight stroke: conformity and consistency are 0, E(i, j) is C_l alone.
+  const BoneTerms t = bone_terms(f.c, a, b, drawn + 6 * sigma);
+  EXPECT_NEAR(t.conformity, 0.0, 1e-12);
+  EXPECT_EQ(t.consistency, 0.0);
+  EXPECT_NEAR(t.total, 4.5, 1e-9);
+}
+
+TEST(BoneCost, StrokesTouchingEndToEndAreOneChainForConsistency) {
+  // An L drawn as two strokes meeting at (200, 0), and a third stroke apart.
+  Drawing d;
+  d.strokes.push_back({Vec2(0, 0), Vec2(200, 0)});
+  d.closed.push_back(false);
+  d.strokes.push_back({Vec2(200, 0), Vec2(200, 200)});
+  d.closed.push_back(false);
+  d.strokes.push_back({Vec2(0, 100), Vec2(100, 200)});
+  d.closed.push_back(false);
+  Fixture f(d);
+  const auto& s = f.samples;
+  EXPECT_NE(s.stroke_contour[0], s.stroke_contour[1]);  // a corner is no Gestalt bridge
+  EXPECT_EQ(s.stroke_chain[0], s.stroke_chain[1]);
+  EXPECT_NE(s.stroke_chain[0], s.stroke_chain[2]);
+  auto at = [&](int sample) {
+    Candidate c;
+    c.sample = sample;
+    c.side = -1;  // inside the L
+    c.contour = s.samples[sample].contour;
+    c.chain = s.samples[sample].chain;
+    c.radius = 10;
+    c.position = s.samples[sample].point - 10.0 * s.samples[sample].normal;
+    return c;
+  };
+  const Candidate a = at(s.stroke_samples[0][2]);
+  const Candidate b = at(s.stroke_samples[1][s.stroke_samples[1].size() / 2]);
+  const Candidate c = at(s.stroke_samples[2][s.stroke_samples[2].size() / 2]);
+  const double ab = (a.position - b.position).norm(), ac = (a.position - c.position).norm();
+  // Across the touch: consistent, taken as straight (like a bridge): E(i, j) = C_l = 0.
+  const BoneTerms across = bone_terms(f.c, a, b, ab);
+  EXPECT_EQ(across.consistency, 0.0);
+  EXPECT_EQ(across.conformity, 0.0);
+  EXPECT_NEAR(across.total, 0.0, 1e-12);
+  // To the stroke apart: C_c = 1, C_cf = 1, E = 1.
+  const BoneTerms apart = bone_terms(f.c, a, c, ac);
+  EXPECT_EQ(apart.consistency, 1.0);
+  EXPECT_NEAR(apart.total, 1.0, 1e-12);
+}
+
 TEST(AngleCost, ZeroAtTheBindAngleAndGrowingAway) {
   CostOptions o;
   EXPECT_EQ(angle_cost(1.0, 1.0, true, o), 0.0);
