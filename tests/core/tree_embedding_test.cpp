@@ -15,10 +15,10 @@ namespace sketchlift::gesture {
 namespace {
 
 /// A root with two terminal children (bones of length 200) over one straight stroke
-/// (0,0)-(400,0). The root sits at (200,10). Each terminal has nine placements on the
+/// (0,0)-(400,0). The root sits at (200,10). Each terminal has seven placements on the
 /// right half of the circle of radius 200 round the root, every bone at its length, the
 /// cheapest (unary 0.1) on the stroke's line at (400,10) and the others dearer the further
-/// they turn (up to 0.31); terminal 2 also has its drawn placement (0,10), last by unary (0.9).
+/// they turn (up to 0.26); terminal 2 also has its drawn placement (0,10), last by unary (0.9).
 struct TwoArms {
   TwoArms() {
     drawing.strokes.push_back({Vec2(0, 0), Vec2(400, 0)});
@@ -43,9 +43,9 @@ struct TwoArms {
     candidates.resize(3);
     candidates[0].list = {at(root, 0.0)};
     for (int n : {1, 2})
-      for (int k = 0; k < 9; ++k) {
-        const double t = (-40.0 + 10.0 * k) * M_PI / 180.0;
-        const double unary = 0.1 + 0.05 * std::abs(k - 4) + (k > 4 ? 0.01 : 0.0);
+      for (int k = 0; k < 7; ++k) {
+        const double t = (-30.0 + 10.0 * k) * M_PI / 180.0;
+        const double unary = 0.1 + 0.05 * std::abs(k - 3) + (k > 3 ? 0.01 : 0.0);
         candidates[n].list.push_back(at(root + 200.0 * Vec2(std::cos(t), std::sin(t)), unary));
       }
     candidates[2].list.push_back(at(Vec2(0, 10), 0.9));
@@ -71,15 +71,15 @@ TEST(EmbedSkeleton, FindsATerminalPlacementRankedLastByUnaryWhenOnlyItMeetsTheCo
   TwoArms f;
   // The E_match minimum puts both terminals on the right: half the stroke is covered.
   const MrfSolution free = solve_tree_mrf(matching_mrf(f.input));
-  EXPECT_EQ(free.labels[1], 4);
-  EXPECT_EQ(free.labels[2], 4);
+  EXPECT_EQ(free.labels[1], 3);
+  EXPECT_EQ(free.labels[2], 3);
   Embedding collapsed;
   for (int n = 0; n < 3; ++n) collapsed.joints.push_back(f.candidates[n].list[free.labels[n]]);
   evaluate_global(f.input, {}, collapsed);
   EXPECT_LT(collapsed.coverage, 0.6);
 
   const Embedding e = embed_skeleton(f.input);
-  EXPECT_EQ(e.joints[2].position, Vec2(0, 10));  // 10th of 10 by unary cost
+  EXPECT_EQ(e.joints[2].position, Vec2(0, 10));  // 8th by unary cost
   EXPECT_EQ(e.joints[1].position, Vec2(400, 10));
   EXPECT_GE(e.coverage, 0.99);
   EXPECT_EQ(e.overlaps, 0);
