@@ -9,6 +9,7 @@
 
 #include "core/deadline.h"
 #include "core/errors.h"
+#include "core/solve/equality_elimination.h"
 
 namespace sketchlift::solve {
 namespace {
@@ -255,13 +256,10 @@ Iterate starting_point(const QuadraticProgram& qp, const Ranges& rg, ReducedKkt&
   return v;
 }
 
-}  // namespace
-
-QpSolution solve_qp_sparse_interior_point(const QuadraticProgram& qp, const SparseInteriorPointOptions& o,
-                                          const Deadline* deadline, const Eigen::VectorXd* initial) {
-  if (deadline) deadline->check("quadratic program");
-  QpSolution out;
-  if (qp.variables() == 0) return out;
+/// Mehrotra's iteration on `qp`. True with out.x the optimum when it converged; false with
+/// out.x the last iterate (or empty) otherwise. out.iterations counts the iterations run.
+bool mehrotra(const QuadraticProgram& qp, const SparseInteriorPointOptions& o, const Deadline* deadline,
+              const Eigen::VectorXd* initial, QpSolution& out) {
   const Ranges rg = unit_ranges(qp);
   const double h_scale =
       qp.hessian.nonZeros() > 0 ? std::max(1.0, qp.hessian.coeffs().cwiseAbs().maxCoeff()) : 1.0;
@@ -285,10 +283,7 @@ QpSolution solve_qp_sparse_interior_point(const QuadraticProgram& qp, const Spar
         r.mu <= o.tolerance) {
       out.x = v.x;
       out.iterations = it;
-      out.used_interior_point = true;
-      out.objective = qp.objective(v.x);
-      out.max_violation = qp.max_violation(v.x);
-      return out;
+      return true;
     }
     const Vector d = masked_quotient(v.z_lo, v.s_lo, rg.has_lo) + masked_quotient(v.z_hi, v.s_hi, rg.has_hi);
     if (!kkt.factor(d)) break;
@@ -312,9 +307,41 @@ QpSolution solve_qp_sparse_interior_point(const QuadraticProgram& qp, const Spar
     advance(v, step, alpha, alpha);
     out.iterations = it + 1;
   }
-  QpSolution s = solve_qp(qp, QpOptions{}, deadline, v.x.allFinite() ? &v.x : nullptr);
-  s.iterations += out.iterations;
-  return s;
+  if (v.x.allFinite()) out.x = v.x;
+  return false;
+}
+
+}  // namespace
+
+QpSolution solve_qp_sparse_interior_point(const QuadraticProgram& qp, const SparseInteriorPointOptions& o,
+                                          const Deadline* deadline, const Eigen::VectorXd* initial) {
+  if (deadline) deadline->check("quadratic program");
+  QpSolution out;
+  if (qp.variables() == 0) return out;
+  QpSolution inner;
+  Eigen::VectorXd x;
+  bool converged = false;
+  if (qp.equality.rows() == 0 || !o.eliminate_equalities) {
+    converged = mehrotra(qp, o, deadline, initial, inner);
+    x = inner.x;
+  } else {
+    const EliminatedProgram e = eliminate_equalities(qp, o.elimination);
+    Eigen::VectorXd y0;
+    if (initial && initial->size() == qp.variables()) y0 = e.project(*initial);
+    converged = mehrotra(e.reduced, o, deadline, y0.size() ? &y0 : nullptr, inner);
+    if (inner.x.size() == e.reduced.variables()) x = e.lift(inner.x);
+  }
+  if (!converged) {
+    QpSolution s = solve_qp(qp, QpOptions{}, deadline, x.size() ? &x : nullptr);
+    s.iterations += inner.iterations;
+    return s;
+  }
+  out.x = x;
+  out.iterations = inner.iterations;
+  out.used_interior_point = true;
+  out.objective = qp.objective(x);
+  out.max_violation = qp.max_violation(x);
+  return out;
 }
 
 }  // namespace sketchlift::solve

@@ -91,6 +91,90 @@ TEST(SparseInteriorPoint, AgreesWithIpoptOnRandomChains) {
   }
 }
 
+/// The equality pattern of the canvas surfacing QP (thesis 4.4.3): per ring (h, a0, b0, a1, b1),
+/// conformity pins a0 and a1 and, across the view direction, c h + s b0 = 0 and c h + s b1 = 0,
+/// where s is the ring axis' tilt out of the view plane (1e-2 .. 1e-5). For small s the two
+/// rows are nearly dependent; every third ring repeats one exactly. Targets pull b0 and b1
+/// apart, so the multipliers grow as 1 / s, and ranges between neighbouring rings bind.
+struct TiltedRing {
+  double target[5], pair_sum, pair_difference, a0, a1, s, c;
+};
+
+std::vector<TiltedRing> tilted_rings(int count, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<TiltedRing> rings(count);
+  for (int r = 0; r < count; ++r) {
+    TiltedRing& g = rings[r];
+    for (double& t : g.target) t = 20 * u(rng);
+    g.pair_sum = 10 * u(rng), g.pair_difference = 5 * u(rng);
+    g.a0 = 30 * u(rng), g.a1 = 30 * u(rng);
+    g.s = std::pow(10.0, -2.0 - (r % 4));
+    g.c = std::sqrt(1 - g.s * g.s);
+  }
+  return rings;
+}
+
+constexpr double kAnchor = 1e-2, kPair = 25.0;
+
+QuadraticProgram nearly_dependent_program(const std::vector<TiltedRing>& rings) {
+  const int per = 5;
+  QpBuilder b(static_cast<int>(rings.size()) * per);
+  for (int r = 0; r < static_cast<int>(rings.size()); ++r) {
+    const TiltedRing& g = rings[r];
+    const int h = r * per, a0 = h + 1, b0 = h + 2, a1 = h + 3, b1 = h + 4;
+    for (int j = 0; j < per; ++j) b.add_squared({{h + j, 1.0}}, g.target[j], kAnchor);
+    b.add_squared({{b0, 1.0}, {b1, 1.0}}, g.pair_sum, kPair);
+    b.add_squared({{b0, 1.0}, {b1, -1.0}}, g.pair_difference, kPair);
+    if (r > 0) b.add_squared({{h, 1.0}, {h - per, -1.0}});
+    b.add_equality({{a0, 1.0}}, g.a0);
+    b.add_equality({{a1, 1.0}}, g.a1);
+    b.add_equality({{h, g.c}, {b0, g.s}}, 0.0);
+    b.add_equality({{h, g.c}, {b1, g.s}}, 0.0);
+    if (r % 3 == 0) b.add_equality({{h, g.c}, {b1, g.s}}, 0.0);  // an exact duplicate
+    if (r > 0) b.add_inequality({{b0, 1.0}, {b0 - per, -1.0}}, -0.5, 0.5);
+  }
+  return b.build();
+}
+
+/// The same program with the equalities substituted by hand: one variable b = b0 = b1 per
+/// ring, h = -(s / c) b, a0 and a1 fixed.
+QuadraticProgram substituted_program(const std::vector<TiltedRing>& rings) {
+  QpBuilder b(static_cast<int>(rings.size()));
+  for (int r = 0; r < static_cast<int>(rings.size()); ++r) {
+    const TiltedRing& g = rings[r];
+    const double hb = -g.s / g.c;
+    b.add_squared({{r, hb}}, g.target[0], kAnchor);
+    b.add_squared({}, g.target[1] - g.a0, kAnchor);
+    b.add_squared({{r, 1.0}}, g.target[2], kAnchor);
+    b.add_squared({}, g.target[3] - g.a1, kAnchor);
+    b.add_squared({{r, 1.0}}, g.target[4], kAnchor);
+    b.add_squared({{r, 2.0}}, g.pair_sum, kPair);
+    b.add_squared({}, g.pair_difference, kPair);
+    if (r > 0) b.add_squared({{r, hb}, {r - 1, rings[r - 1].s / rings[r - 1].c}});  // (h_r - h_{r-1})^2
+    if (r > 0) b.add_inequality({{r, 1.0}, {r - 1, -1.0}}, -0.5, 0.5);
+  }
+  return b.build();
+}
+
+TEST(SparseInteriorPoint, NearlyDependentEqualitiesConvergeWithoutIpopt) {
+  std::mt19937 rng(17);
+  const std::vector<TiltedRing> rings = tilted_rings(60, rng);
+  const QuadraticProgram qp = nearly_dependent_program(rings);
+  const QpSolution mine = solve_qp_sparse_interior_point(qp);
+  QpOptions tight;
+  tight.tolerance = 1e-12;
+  const QpSolution exact = solve_qp(substituted_program(rings), tight);
+  EXPECT_TRUE(mine.used_interior_point);  // not handed to Ipopt
+  EXPECT_LE(mine.iterations, 30);
+  EXPECT_LT(mine.max_violation, 1e-9);
+  EXPECT_NEAR(mine.objective, exact.objective, 1e-7 * std::abs(exact.objective));
+  for (int r = 0; r < static_cast<int>(rings.size()); ++r) {
+    EXPECT_NEAR(mine.x[5 * r + 2], exact.x[r], 1e-5) << "ring " << r;
+    EXPECT_NEAR(mine.x[5 * r + 4], exact.x[r], 1e-5) << "ring " << r;
+    EXPECT_NEAR(mine.x[5 * r], -rings[r].s / rings[r].c * exact.x[r], 1e-7) << "ring " << r;
+  }
+}
+
 TEST(SparseInteriorPoint, InfeasibleProgramIsUnsolvable) {
   QpBuilder b(1);
   b.add_squared({{0, 1.0}});
