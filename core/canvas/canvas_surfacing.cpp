@@ -233,13 +233,16 @@ solve::QpSolution solve_with_ranges(const solve::QpBuilder& base, const std::vec
   // a bound, so that one interior-point round usually settles all of them.
   std::vector<bool> working(ranges.size(), false);
   solve::QpBuilder qp = base;
+  solve::QpSolution sol;
   for (int round = 0;; ++round) {
     const solve::QuadraticProgram program = qp.build();
     out.variables = program.variables();
     out.equalities = static_cast<int>(program.equality_rhs.size());
-    solve::QpSolution sol;
     if (o.solver == SurfacingOptions::Solver::sparse_interior_point) {
-      sol = solve::solve_qp_sparse_interior_point(program, {}, deadline);
+      // Each round starts at the previous round's optimum (the first at the program's
+      // optimum without ranges, which the solver finds itself).
+      const Eigen::VectorXd previous = sol.x;
+      sol = solve::solve_qp_sparse_interior_point(program, {}, deadline, previous.size() ? &previous : nullptr);
     } else {
       solve::QpOptions qo;
       qo.tolerance = 1e-6;
