@@ -256,38 +256,6 @@ Iterate starting_point(const QuadraticProgram& qp, const Ranges& rg, ReducedKkt&
   return v;
 }
 
-/// Gondzio's multiple centrality correctors: from the products s z at a longer trial step
-/// than `longest` allows, the outliers outside [0.1, 10] times the target `mu_target` are
-/// pulled back into that band by one more solve with the same factorisation; a corrected
-/// `step` is kept while it lengthens the step by at least 1%. Returns the step's longest
-/// feasible length. Each corrector costs one solve (a factorisation costs about 12).
-double centrality_correctors(const QuadraticProgram& qp, const Ranges& rg, const ReducedKkt& kkt, const Iterate& v,
-                             const Residuals& r, Vector comp_lo, Vector comp_hi, double mu_target, double longest,
-                             const SparseInteriorPointOptions& o, Step& step) {
-  auto corrections = [&](const Vector& s, const Vector& ds, const Vector& z, const Vector& dz, const Vector& mask,
-                         double a) {
-    Vector t = Vector::Zero(s.size());
-    for (Eigen::Index i = 0; i < s.size(); ++i) {
-      if (mask[i] == 0.0) continue;
-      const double p = (s[i] + a * ds[i]) * (z[i] + a * dz[i]);
-      if (p < 0.1 * mu_target) t[i] = 0.1 * mu_target - p;
-      else if (p > 10 * mu_target) t[i] = std::max(10 * mu_target - p, -10 * mu_target);
-    }
-    return t;
-  };
-  for (int c = 0; c < o.centrality_correctors && longest < 1.0; ++c) {
-    const double trial = std::min(1.0, longest + o.corrector_step_increase);
-    comp_lo -= corrections(v.s_lo, step.s_lo, v.z_lo, step.z_lo, rg.has_lo, trial);
-    comp_hi -= corrections(v.s_hi, step.s_hi, v.z_hi, step.z_hi, rg.has_hi, trial);
-    Step corrected = newton_step(qp, rg, kkt, v, r, comp_lo, comp_hi, o.refinement_steps);
-    const auto [p, d] = max_steps(v, corrected, rg);
-    if (std::min(p, d) < 1.01 * longest) break;
-    step = std::move(corrected);
-    longest = std::min(p, d);
-  }
-  return longest;
-}
-
 /// Mehrotra's iteration on `qp`. True with out.x the optimum when it converged; false with
 /// out.x the last iterate (or empty) otherwise. out.iterations counts the iterations run.
 bool mehrotra(const QuadraticProgram& qp, const SparseInteriorPointOptions& o, const Deadline* deadline,
@@ -333,11 +301,9 @@ bool mehrotra(const QuadraticProgram& qp, const SparseInteriorPointOptions& o, c
                             .cwiseProduct(rg.has_lo);
     const Vector k_hi = (c_hi + aff.s_hi.cwiseProduct(aff.z_hi) - Vector::Constant(c_hi.size(), sigma * r.mu))
                             .cwiseProduct(rg.has_hi);
-    Step step = newton_step(qp, rg, kkt, v, r, k_lo, k_hi, o.refinement_steps);
+    const Step step = newton_step(qp, rg, kkt, v, r, k_lo, k_hi, o.refinement_steps);
     const auto [p_max, d_max] = max_steps(v, step, rg);
-    const double longest =
-        centrality_correctors(qp, rg, kkt, v, r, k_lo, k_hi, sigma * r.mu, std::min(p_max, d_max), o, step);
-    const double alpha = std::min(1.0, o.step_fraction * longest);
+    const double alpha = std::min(1.0, o.step_fraction * std::min(p_max, d_max));
     advance(v, step, alpha, alpha);
     out.iterations = it + 1;
   }

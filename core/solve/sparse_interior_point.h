@@ -25,12 +25,6 @@ struct SparseInteriorPointOptions {
   /// order; starting at 1 took 35-80 iterations instead of 25-35 there.
   double initial_multiplier = 100.0;
   double step_fraction = 0.99;  ///< of the longest step that keeps slacks and multipliers positive
-  /// Gondzio's centrality correctors after Mehrotra's, each one more solve with the same
-  /// factorisation, aiming at a step `corrector_step_increase` longer. On the CesiumMan
-  /// bind pose (400 px) one takes the surfacing QP from 28 to 23 iterations and the whole
-  /// build from 3.7 to 3.4 s of CPU; a second or third adds solves but no fewer iterations.
-  int centrality_correctors = 1;
-  double corrector_step_increase = 0.2;
   /// Substitute the equality rows away first (equality_elimination.h), block by block.
   bool eliminate_equalities = true;
   EqualityEliminationOptions elimination;
@@ -47,7 +41,7 @@ struct SparseInteriorPointOptions {
 /// reduced KKT system [H + C'DC  E'; E  0] (D diagonal, > 0; E the equality rows left, none
 /// for the surfacing QP) whose pattern is H's plus C'C's: its fill-reducing ordering and
 /// symbolic factorisation are computed once, and every iteration costs one numeric LDLT and
-/// two solves (three with a centrality corrector). The interior-point iteration count does not depend on how many ranges bind,
+/// two solves. The interior-point iteration count does not depend on how many ranges bind,
 /// and nearly parallel ranges (degenerate, as where two neighbours' slope ranges meet at a
 /// vertex's ideal position) do not trouble it. Ours (the thesis hands its QPs to a QP
 /// package). Falls back to solve_qp on the original program when it does not converge.
