@@ -300,7 +300,10 @@ components:
       headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
       content: { application/problem+json: { schema: { $ref: "#/components/schemas/Problem" } } }
     TooLarge:
-      description: body or a count (points, curves, strokes, joints, triangles) over its limit
+      description: >-
+        body or a count (points, curves, strokes, joints, triangles) over its limit, or the
+        request's estimated peak memory over the server's --max-request-memory (the problem's
+        pointer names the field that drives it, e.g. /options/edge_length)
       headers: { X-Request-Id: { $ref: "#/components/headers/X-Request-Id" } }
       content: { application/problem+json: { schema: { $ref: "#/components/schemas/Problem" } } }
     UnsupportedMediaType:

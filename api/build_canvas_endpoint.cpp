@@ -9,6 +9,7 @@
 #include "api/canvas_request.h"
 #include "api/errors.h"
 #include "api/gltf_writer.h"
+#include "api/memory_estimate.h"
 #include "api/obj_polylines.h"
 
 namespace sketchlift::api {
@@ -17,6 +18,8 @@ Encoded build_canvas_endpoint(std::string_view body, std::string_view content_ty
                               const RequestContext& context) {
   check_canvas_media_type(content_type);
   CanvasRequest request = parse_canvas_request(body, context.limits);
+  check_request_memory(estimate_canvas_memory(request, context.format),
+                       context.limits.max_request_memory);
   const double seconds = context.deadline_seconds(request.max_seconds);
   const Deadline deadline(seconds, context.cancel);
   request.options.on_stage = context.on_stage;

@@ -10,6 +10,7 @@
 #include "api/gesture_diagnostics_svg.h"
 #include "api/gltf_reader.h"
 #include "api/gltf_writer.h"
+#include "api/memory_estimate.h"
 #include "api/mesh_json.h"
 #include "api/multipart.h"
 #include "api/strokes_json.h"
@@ -252,6 +253,8 @@ Encoded pose_from_gesture_endpoint(std::string_view body, std::string_view conte
     throw InvalidInput("/format", "pose-from-gesture answers json, glb or gltf, not obj");
   PoseRequest request = parse_pose_request(body, content_type, context.limits);
   const GltfRigNodes nodes = read_rig_nodes(request.rig_bytes, request.rig_is_glb, context.limits);
+  check_request_memory(estimate_pose_memory(request, nodes, context.format),
+                       context.limits.max_request_memory);
   const double seconds = context.deadline_seconds(request.max_seconds);
   const Deadline deadline(seconds, context.cancel);
 

@@ -10,6 +10,7 @@
 #include "api/curves_request.h"
 #include "api/errors.h"
 #include "api/gltf_writer.h"
+#include "api/memory_estimate.h"
 #include "api/mesh_json.h"
 #include "api/obj_polylines.h"
 #include "api/quad_diagnostics_svg.h"
@@ -85,6 +86,8 @@ std::string response_json(const quad::Quadrangulation& q, double solve_ms, bool 
 Encoded quadrangulate_endpoint(std::string_view body, std::string_view content_type,
                                const RequestContext& context) {
   CurvesRequest request = parse_curves_body(body, content_type, context.limits);
+  check_request_memory(estimate_quadrangulate_memory(request, context.format),
+                       context.limits.max_request_memory);
   const double seconds = context.deadline_seconds(request.max_seconds);
   const Deadline deadline(seconds, context.cancel);
   request.options.on_stage = context.on_stage;

@@ -26,6 +26,8 @@ struct Limits {
   std::size_t max_svg_elements = 200'000; ///< XML elements in an SVG document
   std::size_t max_svg_depth = 64;       ///< XML nesting depth in an SVG document
   std::size_t max_output_faces = 4'000'000; ///< faces a solve may produce
+  /// Estimated peak bytes of one solve and its answer (api/memory_estimate.h); 0: no limit.
+  std::size_t max_request_memory = 0;
 };
 
 /// Everything about a request that is not its body.

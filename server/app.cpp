@@ -131,6 +131,7 @@ struct App::Impl {
         log(std::make_shared<spdlog::logger>("sketchlift",
                                              std::make_shared<spdlog::sinks::stderr_sink_mt>())),
         http(connection_options(settings)) {
+    settings.max_request_memory = settings.effective_max_request_memory();  // read the machine once
     log->set_pattern("%v");
     log->set_level(spdlog::level::from_str(settings.log_level));
     routes["/livez"] = {"GET, HEAD", true};
@@ -436,6 +437,7 @@ void App::Impl::serve_endpoint(const Endpoint& endpoint, const std::string& body
     context.default_max_seconds = settings.default_deadline_seconds;
     context.max_seconds_cap = settings.max_deadline_seconds;
     context.cancel = &cancel;
+    context.limits.max_request_memory = settings.max_request_memory;
     context.on_stage = [this](std::string_view stage, double seconds) {
       metrics.add_stage_seconds(stage, seconds);
     };

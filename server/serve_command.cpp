@@ -47,6 +47,7 @@ int serve(const Settings& settings) {
   std::cerr << "{\"level\":\"info\",\"message\":\"listening\",\"host\":\"" << settings.host
             << "\",\"port\":" << port;
   if (app.probe_port() >= 0) std::cerr << ",\"probe_port\":" << app.probe_port();
+  std::cerr << ",\"max_request_memory\":" << settings.effective_max_request_memory();
   std::cerr << "}\n";
 
   std::atomic<bool> done{false};

@@ -1,7 +1,11 @@
 #include "server/settings.h"
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
+
 #include <algorithm>
+#include <fstream>
+#include <string>
 #include <thread>
 
 namespace sketchlift::server {
@@ -14,6 +18,40 @@ std::size_t Settings::effective_max_concurrent() const {
 std::size_t Settings::effective_threads() const {
   if (threads > 0) return threads;
   return std::max<std::size_t>(8, effective_max_concurrent() + queue_size + 4);
+}
+
+std::size_t Settings::effective_max_request_memory() const {
+  if (max_request_memory > 0) return max_request_memory;
+  const std::size_t memory = machine_memory_bytes();
+  if (memory == 0) return 0;
+  return memory / 4 * 3 / effective_max_concurrent();
+}
+
+namespace {
+
+/// The first number in `path` (a cgroup limit file), or 0 when absent or "max".
+std::size_t read_limit(const char* path) {
+  std::ifstream in(path);
+  std::string text;
+  if (!(in >> text) || text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return 0;
+  try {
+    return static_cast<std::size_t>(std::stoull(text));
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+}  // namespace
+
+std::size_t machine_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long page = ::sysconf(_SC_PAGE_SIZE);
+  std::size_t memory = pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) : 0;
+  for (const char* path : {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"}) {
+    const std::size_t limit = read_limit(path);
+    if (limit > 0 && (memory == 0 || limit < memory)) memory = limit;
+  }
+  return memory;
 }
 
 std::string Settings::effective_openapi_path() const {
@@ -44,6 +82,11 @@ void add_settings_options(CLI::App& cmd, Settings& s) {
       ->envname("SKETCHLIFT_QUEUE_SIZE")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd.add_option("--body-limit", s.body_limit, "largest request body in bytes")
       ->envname("SKETCHLIFT_BODY_LIMIT")->check(positive)->capture_default_str();
+  cmd.add_option("--max-request-memory", s.max_request_memory,
+                 "refuse (413) a request whose estimated peak memory is above this many bytes; "
+                 "suffixes KiB MiB GiB (0: 3/4 of the machine's memory / max concurrent solves)")
+      ->envname("SKETCHLIFT_MAX_REQUEST_MEMORY")->transform(CLI::AsSizeValue(false))
+      ->capture_default_str();
   cmd.add_option("--deadline", s.default_deadline_seconds,
                  "compute deadline per request in seconds (options.max_seconds may lower it)")
       ->envname("SKETCHLIFT_DEADLINE")->check(positive)->capture_default_str();

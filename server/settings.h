@@ -24,6 +24,10 @@ struct Settings {
   std::size_t max_concurrent_solves = 0;   ///< --max-concurrent-solves (0: hardware cores)
   std::size_t queue_size = 16;             ///< --queue-size: solves allowed to wait for a slot
   std::size_t body_limit = 32u << 20;      ///< --body-limit bytes (32 MiB)
+  /// --max-request-memory bytes ("2GiB" works): a request whose estimated peak memory
+  /// (api/memory_estimate.h) is above it is refused with 413 (0: derived, see
+  /// effective_max_request_memory).
+  std::size_t max_request_memory = 0;
   double default_deadline_seconds = 30;    ///< --deadline: compute deadline per request
   double max_deadline_seconds = 300;       ///< --max-deadline: cap for options.max_seconds
   double header_timeout_seconds = 5;       ///< --header-timeout: request line + headers must arrive within this
@@ -45,6 +49,10 @@ struct Settings {
   /// threads, or when 0 enough for every admitted and queued solve plus 4 spare threads
   /// (so /livez and /metrics still answer and 503s go out at once), at least 8.
   std::size_t effective_threads() const;
+  /// max_request_memory, or when 0 three quarters of the machine's memory (the smaller of
+  /// physical RAM and the cgroup limit, machine_memory_bytes) shared by the solves that may
+  /// run at once: 0.75 * memory / effective_max_concurrent(). docs/design/memory.md.
+  std::size_t effective_max_request_memory() const;
   /// The OpenAPI file to serve.
   std::string effective_openapi_path() const;
 };
@@ -53,6 +61,10 @@ struct Settings {
 /// SKETCHLIFT_* environment variable as fallback (flag > environment > default) and
 /// range checks. The one parser of Settings.
 void add_settings_options(CLI::App& command, Settings& settings);
+
+/// Memory this process may use: physical RAM, or the cgroup's memory limit (v2
+/// memory.max, v1 memory.limit_in_bytes) when that is smaller. 0 when neither is known.
+std::size_t machine_memory_bytes();
 
 /// `origins` split at commas, blanks trimmed, empties dropped.
 std::vector<std::string> split_origins(const std::string& origins);

@@ -64,6 +64,16 @@ TEST(SettingsTest, ExplicitConcurrencyAndThreads) {
   EXPECT_EQ(derived.effective_threads(), 20u);
 }
 
+TEST(SettingsTest, MaxRequestMemoryTakesSizeSuffixes) {
+  EXPECT_EQ(parse({}).max_request_memory, 0u);  // derived from the machine
+  EXPECT_EQ(parse({"--max-request-memory", "2GiB"}).max_request_memory, 2ull << 30);
+  EXPECT_EQ(parse({"--max-request-memory", "512MB"}).max_request_memory, 512ull << 20);
+  EXPECT_EQ(parse({"--max-request-memory", "1000000"}).max_request_memory, 1000000u);
+  ::setenv("SKETCHLIFT_MAX_REQUEST_MEMORY", "3GiB", 1);
+  EXPECT_EQ(parse({}).max_request_memory, 3ull << 30);
+  ::unsetenv("SKETCHLIFT_MAX_REQUEST_MEMORY");
+}
+
 TEST(SettingsTest, SplitOriginsTrimsAndDropsEmpties) {
   EXPECT_EQ(split_origins(" https://a.example , https://b.example,,"),
             (std::vector<std::string>{"https://a.example", "https://b.example"}));
