@@ -40,6 +40,17 @@ else()
   message(WARNING "node or tools/node_modules/kubernetes-models missing: manifest validation skipped")
 endif()
 
+# The image's runtime stage without a container engine: docker/runtime-packages.txt installed
+# with apt-get and proven complete with ldd, then the binary as user nobody on a read-only
+# root answers /livez and solves. Skips (77) without apt or root.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND TARGET sketchlift)
+  add_test(NAME runtime_image
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/contract/runtime_image_test.py
+            $<TARGET_FILE:sketchlift> ${PROJECT_SOURCE_DIR}/docker/runtime-packages.txt)
+  set_tests_properties(runtime_image PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+endif()
+
 # docker/nginx.conf in front of two real replicas: pipelining, slow clients, rolling restart,
 # throughput 1 vs 2 replicas. Serial, so that the throughput it prints means something.
 find_program(NGINX_PROGRAM nginx PATHS /usr/sbin /sbin)
