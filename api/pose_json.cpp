@@ -140,6 +140,10 @@ rig::Pose parse_pose_json(std::string_view text, const rig::Rig& rig, const std:
     value = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
     throw ParseError(pointer, "malformed pose JSON at byte " + std::to_string(e.byte));
+  } catch (const json::out_of_range&) {  // a literal outside a double's range, e.g. 1e400
+    throw InvalidInput(pointer, "a number of the pose is out of range (not a finite double)");
+  } catch (const json::exception& e) {
+    throw ParseError(pointer, std::string("malformed pose JSON: ") + e.what());
   }
   return read_pose_json(value, rig, pointer);
 }

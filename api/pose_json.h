@@ -20,7 +20,8 @@
 
 namespace sketchlift::api {
 
-/// Parses pose text. Malformed JSON -> ParseError; anything else wrong -> InvalidInput with
+/// Parses pose text. Malformed JSON -> ParseError; a number literal outside a double's range
+/// (1e400) and anything else wrong -> InvalidInput with
 /// a JSON pointer below `pointer` ("/joints/2/degrees", "/root/translation/1").
 rig::Pose parse_pose_json(std::string_view text, const rig::Rig& rig,
                           const std::string& pointer = "");

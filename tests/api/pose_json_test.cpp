@@ -65,6 +65,19 @@ TEST(PoseJson, ErrorsPointAtTheField) {
   EXPECT_EQ(pointer_of(R"([1])", rig), "");
 }
 
+TEST(PoseJson, NumberOutOfRangeIs422NotACrash) {
+  // Found by fuzz_pose_json (tests/fuzz/corpus/pose_json/crash_number_out_of_range.json):
+  // nlohmann's parser throws out_of_range for 1e400, which escaped as an untyped exception.
+  const rig::Rig rig = testing::two_bone_tube();
+  try {
+    parse_pose_json(R"({"joints": [{"joint": 0, "axis": [0, 0, 1], "degrees": 1e400}]})", rig, "/pose");
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    ASSERT_EQ(e.where().size(), 1u);
+    EXPECT_EQ(e.where()[0].pointer, "/pose");
+  }
+}
+
 TEST(PoseJson, WriteThenReadReproducesThePose) {
   const rig::Rig rig = testing::two_bone_tube();
   rig::Pose p;

@@ -2,7 +2,8 @@
 # <name>_replay, which replays tests/fuzz/corpus/<name>/ (seeds and every input that once
 # crashed) as a ctest. With SKETCHLIFT_FUZZ=ON (clang) the same object also becomes a
 # libFuzzer binary fuzz_<name>; tests/fuzz/run_fuzzers.sh runs them for a bounded time.
-set(SKETCHLIFT_FUZZ_TARGETS curves_request obj canvas_request pose_request svg gltf multipart http)
+set(SKETCHLIFT_FUZZ_TARGETS curves_request obj canvas_request pose_request svg gltf multipart http
+    pose_json strokes_json skeleton_request)
 add_library(fuzz_replay_main OBJECT replay_main.cpp)
 foreach(name ${SKETCHLIFT_FUZZ_TARGETS})
   if(name STREQUAL "http")

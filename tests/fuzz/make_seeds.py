@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Writes the seed inputs of tests/fuzz/corpus/<target>/seed_* from tests/data and small
 hand-made requests (API.md examples). Inputs found by fuzzing are kept beside them as
-crash_* / hang_*; this script never touches those. Run from anywhere: make_seeds.py"""
-import base64, json, pathlib, re, struct
+crash_* / hang_*; this script never touches those. Run from anywhere: make_seeds.py
+[path/to/sketchlift] (with the binary, the skeleton_request seeds also get the skeleton
+`sketchlift render-contours` writes for tests/data/rigs/RiggedFigure.glb)."""
+import base64, json, pathlib, re, struct, subprocess, sys, tempfile
 
 here = pathlib.Path(__file__).resolve().parent
 data = here.parent / "data"
@@ -127,3 +129,37 @@ small_mp = multipart(b"zz", [(b"rig", b"model/gltf-binary", glb[:200]), (b"drawi
 put("http", "multipart", request("POST", "/v1/pose-from-gesture",
                                  [("Content-Type", "multipart/form-data; boundary=zz"),
                                   ("Content-Length", len(small_mp))], small_mp))
+
+
+# Hand-written pose files (api/pose_json.h) for the fuzz target's chain rig hips/spine/head.
+put("pose_json", "axis_degrees.json", json.dumps(
+    {"joints": [{"joint": "spine", "frame": "local", "axis": [0, 0, 1], "degrees": 40},
+                {"joint": 2, "frame": "world", "axis": [1, 0, 0], "degrees": -15.5}],
+     "root": {"translation": [0.5, 0, -2]}}))
+put("pose_json", "quaternion.json", json.dumps(
+    {"joints": [{"joint": "hips", "frame": "node", "quaternion": [0, 0.3826834, 0, 0.9238795]},
+                {"joint": "joint_3", "quaternion": [1e-9, 0, 0, 1]}]}))
+put("pose_json", "empty.json", "{}")
+
+# Strokes: the first M/L paths of the tests/data drawings, as {"strokes": [...]}.
+def svg_strokes(path, count):
+    strokes = []
+    for d in re.findall(r'<path[^>]* d="([^"]*)"', path.read_text())[:count]:
+        nums = [float(v) for v in re.findall(r"-?[0-9.]+(?:e-?[0-9]+)?", d)]
+        strokes.append([[round(nums[i], 3), round(nums[i + 1], 3)] for i in range(0, len(nums) - 1, 2)][:80])
+    return strokes
+for f in ("fish.svg", "boy.svg"):
+    put("strokes_json", f.replace(".svg", ".json"), json.dumps({"strokes": svg_strokes(data / "drawings" / f, 5)}))
+put("strokes_json", "closed.json", json.dumps({"strokes": [[[0, 0], [10, 0], [10, 10], [0, 0]], [[1, 1], [2, 2], [2, 2]]]}))
+
+# Skeletons as build-canvas takes them (the fuzz target supplies the drawing).
+put("skeleton_request", "three_joints.json", json.dumps({"joints": joints}))
+put("skeleton_request", "chain.json", json.dumps({"joints": [
+    {"name": "a", "parent": None, "position": [50, 10, 0]}, {"name": "b", "parent": "a", "position": [50, 50, 5]},
+    {"name": "c", "parent": "b", "position": [50, 90, -5]}, {"name": "d", "parent": "b", "position": [90, 50, 0]}]}))
+if len(sys.argv) > 1:
+    with tempfile.TemporaryDirectory() as tmp:
+        subprocess.run([sys.argv[1], "render-contours", str(data / "rigs/RiggedFigure.glb"), "--height", "100",
+                        "-o", tmp + "/f.svg"], check=True, capture_output=True)
+        skeleton = json.loads(pathlib.Path(tmp + "/f.json").read_text())
+        put("skeleton_request", "RiggedFigure_contours.json", json.dumps({"joints": skeleton["joints"]}))

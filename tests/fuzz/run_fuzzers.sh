@@ -14,7 +14,8 @@ seconds=${2:-60}
 shift $(( $# >= 2 ? 2 : 1 ))
 here=$(cd "$(dirname "$0")" && pwd)
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(curves_request obj canvas_request pose_request svg gltf multipart http)
+[ ${#targets[@]} -gt 0 ] || targets=(curves_request obj canvas_request pose_request svg gltf multipart http pose_json strokes_json
+                              skeleton_request)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0
