@@ -486,8 +486,20 @@ components:
                 type: boolean
                 description: >-
                   present (false) only for a found cycle (the request named no cycles) that
-                  could not be surfaced; it has no patches and `problem` says why
-              problem: { type: string }
+                  is not surfaced; it has no patches, and `reason` and `problem` say why.
+                  Faces that cycle finding traced but did not keep come after the other
+                  cycles, so `patches[].cycle` indices are unaffected by them
+              reason:
+                type: string
+                description: >-
+                  present with `surfaced` false. The layouter found no valid quad layout
+                  (`no quad layout`) or its quads fold (`quads fold`); or cycle finding left
+                  the traced face out: it walks a curve or junction twice (`not simple`),
+                  turns clockwise like an open border, along curves that bound no other face (`turns right`),
+                  runs round part of the network (`winds around`), or is a sliver between
+                  strokes drawn along each other (`thinner than min_width`)
+                enum: [no quad layout, quads fold, not simple, turns right, winds around, thinner than min_width]
+              problem: { type: string, description: "present with `surfaced` false: the reason in a sentence" }
               fallback_layout:
                 type: boolean
                 description: >-

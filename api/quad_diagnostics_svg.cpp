@@ -172,7 +172,8 @@ std::string quad_diagnostics_svg(const quad::Quadrangulation& q, const QuadDiagn
     svg += "<text class=\"title\" x=\"" + num(panel.offset + 6) + "\" y=\"16\" font-family=\"sans-serif\" "
            "font-size=\"12\">cycle " + std::to_string(c) + ": " + std::to_string(cyc.segments) +
            " segments, " + std::to_string(cyc.pairs.size()) + " pairs, " + std::to_string(cyc.patches) +
-           " patches, cost " + num(cyc.matching_cost) + "</text>";
+           " patches, cost " + num(cyc.matching_cost) + (cyc.surfaced ? "" : ", not surfaced: " + cyc.reason) +
+           "</text>";
     // Dense mesh.
     if (!edges.empty()) {
       std::string d;

@@ -52,6 +52,7 @@ std::string response_json(const quad::Quadrangulation& q, double solve_ms, bool 
     cycle["matching_cost"] = number_json(c.matching_cost);
     if (!c.surfaced) {  // a found cycle left without patches (docs/design/networks.md)
       cycle["surfaced"] = false;
+      cycle["reason"] = c.reason;
       cycle["problem"] = c.problem;
     }
     if (c.fallback_layout) cycle["fallback_layout"] = true;

@@ -3,7 +3,9 @@
 // the api parser and quad::quadrangulate. Counters per network:
 //   coverage     share of the input curve points within 0.5 % of the bbox diagonal of the mesh
 //   t_junctions  stats.t_junctions of the response (core/mesh/mesh_checks.h)
-//   cycles, unsurfaced, quads, watertight, layout_ms (interval assignment's stage time)
+//   cycles       found cycles; unsurfaced: those the layouter could not surface or that fold
+//   left_out     traced faces cycle finding did not keep (listed in the response with a reason)
+//   quads, watertight, layout_ms (interval assignment's stage time)
 // BM_Network runs the default pipeline (CBC interval assignment); BM_NetworkGreedyIntervals
 // the same with the greedy alone, for comparison. BM_FindCyclesDensity/<name>/<k> times
 // find_cycles alone on the network with k - 1 points inserted into every curve segment
@@ -61,8 +63,9 @@ void run_network(benchmark::State& state, const std::string& path, bool use_solv
   const eval::CurveCoverage cov = eval::curve_coverage(curves, result.mesh);
   state.counters["coverage"] = cov.share;
   state.counters["t_junctions"] = result.t_junctions;
-  state.counters["cycles"] = static_cast<double>(result.cycles.size());
-  state.counters["unsurfaced"] = result.unsurfaced_cycles;
+  state.counters["cycles"] = static_cast<double>(result.cycles.size()) - result.left_out_faces;
+  state.counters["unsurfaced"] = result.unsurfaced_cycles - result.left_out_faces;
+  state.counters["left_out"] = result.left_out_faces;
   state.counters["quads"] = static_cast<double>(result.mesh.faces.size());
   state.counters["watertight"] = result.watertight ? 1 : 0;
   state.counters["layout_ms"] = layout_seconds * 1e3;

@@ -1045,6 +1045,20 @@ void improve_rotation(Graph& g, FaceTracer& tracer, FaceJudge& judge, const Dead
 // ---------------------------------------------------------------------------------------
 // Stage 6: the output network.
 
+/// What a FaceJudge verdict (or "repeated") means, as one sentence for the response.
+std::string left_out_detail(const std::string& reason) {
+  if (reason == "not simple") return "the face walks a curve twice or passes a junction twice, so it bounds no disc";
+  if (reason == "turns right")
+    return "the loop turns clockwise about the surface normals, as an open border of the network does, "
+           "along curves that bound no other face";
+  if (reason == "winds around")
+    return "the loop runs round part of the network (its perimeter exceeds 5 diagonals of its bounding box)";
+  if (reason == "thinner than min_width")
+    return "the face is narrower than the snap tolerance: a sliver between strokes drawn along each other";
+  if (reason == "repeated") return "the other side of a loop that is kept as a cycle";
+  return reason;
+}
+
 /// The live edges as curves named after their source curve, the kept faces as cycles.
 CycleSearch assemble(const CurveNetwork& network, const Graph& g, const std::vector<Face>& faces,
                      const std::vector<std::string>& verdicts) {
@@ -1071,7 +1085,7 @@ CycleSearch assemble(const CurveNetwork& network, const Graph& g, const std::vec
       out.network.cycles.push_back(std::move(cycle));
     } else {
       if (verdicts[f] == "thinner than min_width") ++out.dropped_thin;
-      out.left_out.push_back({std::move(cycle), verdicts[f]});
+      out.left_out.push_back({std::move(cycle), verdicts[f], left_out_detail(verdicts[f])});
     }
   }
   return out;

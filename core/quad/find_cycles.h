@@ -36,6 +36,7 @@ struct LeftOutFace {
   Cycle curves;        ///< the face as traced, indexing CycleSearch::network.curves
   /// "not simple", "turns right", "winds around", "thinner than min_width" or "repeated"
   std::string reason;
+  std::string detail;  ///< one sentence saying what the reason means for this face
 };
 
 /// The network after snapping, splitting and cycle tracing.

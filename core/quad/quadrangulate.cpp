@@ -93,10 +93,6 @@ Polyline3 resample(const Polyline3& p, int n) {
   return out;
 }
 
-/// The network with its cycles found (curves snapped and split; quad/find_cycles.h).
-CurveNetwork find_network_cycles(const CurveNetwork& network, const Deadline& deadline) {
-  return find_cycles(network, FindCyclesOptions{}, deadline).network;
-}
 
 std::string cycle_where(int c) { return "/cycles/" + std::to_string(c); }
 
@@ -352,7 +348,9 @@ struct Pipeline {
   BridgedNetwork holes;
   std::vector<std::vector<int>> corner_samples, real_corners;  ///< real corners are never merged (3.3)
   std::vector<std::optional<CycleLayout>> general;
-  std::vector<std::optional<std::string>> unsurfaced;
+  /// Per cycle: why it is not surfaced ({reason, problem}; CycleReport::reason).
+  std::vector<std::optional<std::pair<std::string, std::string>>> unsurfaced;
+  std::vector<LeftOutFace> left_out;  ///< faces find_cycles traced and did not keep
   std::vector<std::vector<int>> segment_samples, segment_vertices;
   std::vector<std::map<int, int>> merged_breaks;
   size_t n_curves = 0;
@@ -388,6 +386,7 @@ struct Pipeline {
   void mesh_patch(size_t pi);
   void tidy_mesh();
   void drop_folded_cycles();
+  void report_left_out_faces();
   void report();
 
   bool is_break(int curve, int point) const {
@@ -405,7 +404,9 @@ void Pipeline::prepare_cycles() {
     throw InvalidInput("/holes", "holes name cycles by index: they need explicit cycles");
   }
   if (input.cycles.empty()) {
-    result.network = find_network_cycles(input, deadline);
+    CycleSearch search = find_cycles(input, FindCyclesOptions{}, deadline);
+    result.network = std::move(search.network);
+    left_out = std::move(search.left_out);
   } else {
     result.network = input;
   }
@@ -466,7 +467,7 @@ void Pipeline::segment_cycles() {
         // A cycle the request named must be surfaced; a found one is skipped and reported
         // (CycleReport::surfaced), so one odd face does not fail the whole network.
         if (!input.cycles.empty()) throw;
-        unsurfaced[static_cast<size_t>(c)] = e.what();
+        unsurfaced[static_cast<size_t>(c)] = std::make_pair(std::string("no quad layout"), std::string(e.what()));
         corner_samples[static_cast<size_t>(c)].clear();
         continue;
       }
@@ -932,9 +933,44 @@ void Pipeline::drop_folded_cycles() {
     if (!input.cycles.empty()) throw Unsolvable(cycle_where(c), "cycle " + std::to_string(c) + ": " + why);
     segment_samples[static_cast<size_t>(c)].clear();
     general[static_cast<size_t>(c)].reset();
-    unsurfaced[static_cast<size_t>(c)] = why;
+    unsurfaced[static_cast<size_t>(c)] = std::make_pair(std::string("quads fold"), why);
   }
   if (std::find(folded.begin(), folded.end(), 1) != folded.end()) drop_cycles(result, segment_vertices, folded);
+}
+
+/// The faces find_cycles traced and did not keep, as unsurfaced cycles after the others.
+/// Not listed, as they add no face: the far side of a kept loop ("repeated"), and a loop
+/// that turns right along curves that all bound kept cycles or listed faces (the open
+/// border of the surface, e.g. the back of a lone flat loop).
+void Pipeline::report_left_out_faces() {
+  const CurveNetwork& net = result.network;
+  std::vector<char> bounds_kept(net.curves.size(), 0);
+  for (const Cycle& c : net.cycles)
+    for (const CurveRef& r : c) bounds_kept[static_cast<size_t>(r.curve)] = 1;
+  for (const LeftOutFace& f : left_out)
+    if (f.reason != "repeated" && f.reason != "turns right")
+      for (const CurveRef& r : f.curves) bounds_kept[static_cast<size_t>(r.curve)] = 1;
+  for (const LeftOutFace& f : left_out) {
+    if (f.reason == "repeated") continue;
+    const bool border = f.reason == "turns right" &&
+                        std::all_of(f.curves.begin(), f.curves.end(),
+                                    [&](const CurveRef& r) { return bounds_kept[static_cast<size_t>(r.curve)] != 0; });
+    if (border) continue;
+    CycleReport rep;
+    rep.curves = f.curves;
+    for (const CurveRef& r : f.curves) {
+      const Polyline3& pts = net.curves[static_cast<size_t>(r.curve)].points;
+      for (size_t k = 0; k + 1 < pts.size(); ++k) rep.boundary.push_back(r.reversed ? pts[pts.size() - 1 - k] : pts[k]);
+    }
+    rep.segments = 0;
+    rep.patches = 0;
+    rep.surfaced = false;
+    rep.reason = f.reason;
+    rep.problem = f.detail;
+    ++result.unsurfaced_cycles;
+    ++result.left_out_faces;
+    result.cycles.push_back(std::move(rep));
+  }
 }
 
 /// Stage "meshing", last step: the per-cycle reports and the mesh's own checks.
@@ -949,7 +985,8 @@ void Pipeline::report() {
     rep.segment_vertices = segment_vertices[static_cast<size_t>(c)];
     if (const auto& u = unsurfaced[static_cast<size_t>(c)]) {
       rep.surfaced = false;
-      rep.problem = *u;
+      rep.reason = u->first;
+      rep.problem = u->second;
       ++result.unsurfaced_cycles;
     } else if (const auto& l = general[static_cast<size_t>(c)]) {
       rep.segments = l->segments();
@@ -971,6 +1008,7 @@ void Pipeline::report() {
     }
     result.cycles.push_back(std::move(rep));
   }
+  report_left_out_faces();
   if (!input.holes.empty()) {  // report the cycles as given, not their bridged pieces
     for (int c = 0; c < n_cycles; ++c) result.cycles[static_cast<size_t>(c)].curves = input.cycles[static_cast<size_t>(c)];
     result.network = input;

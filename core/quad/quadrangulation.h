@@ -34,10 +34,14 @@ struct CycleReport {
   std::vector<int> segment_breaks;
   /// Per segment k: the mesh vertex at its start.
   std::vector<int> segment_vertices;
-  /// false: a found cycle (the request named none) the layouter could not surface; it has
-  /// no patches and `problem` says why (docs/design/networks.md, partial results).
+  /// false: a found cycle (the request named none) that has no patches: the layouter could
+  /// not surface it, or cycle finding traced it but did not keep it as a face (a left-out
+  /// face; docs/design/networks.md, partial results). `reason` and `problem` say why.
   bool surfaced = true;
-  std::string problem;
+  /// Why a cycle is not surfaced, one of: "no quad layout", "quads fold" (the layouter), or
+  /// find_cycles' "not simple", "turns right", "winds around", "thinner than min_width".
+  std::string reason;
+  std::string problem;  ///< the same in a sentence, with the details of this cycle
   /// The thesis' layout failed or folded and a fallback layout was used (one patch on the
   /// four sharpest corners, or midpoint subdivision; core/quad/cycle_layout.h).
   bool fallback_layout = false;
@@ -47,11 +51,15 @@ struct CycleReport {
 struct Quadrangulation {
   PolyMesh mesh;  ///< all faces are quads
   std::vector<Patch> patches;
+  /// The cycles surfaced or tried, in network order (Patch::cycle indexes them), then the
+  /// left-out faces of cycle finding (none when the request named its cycles).
   std::vector<CycleReport> cycles;
   int irregular_vertices = 0;
   int t_junctions = 0;
   bool watertight = false;
   int unsurfaced_cycles = 0;  ///< cycles with surfaced == false (never for requested cycles)
+  /// Of those, the faces cycle finding traced but did not keep; they come last in `cycles`.
+  int left_out_faces = 0;
   /// Smallest scaled Jacobian over all quad corners (1 = all rectangles, <= 0 = folded).
   double min_scaled_jacobian = 1;
   /// The network the cycles refer to: the input, or the one find_cycles() built (snapped,

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <array>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "api/errors.h"
 #include "core/errors.h"
@@ -123,6 +126,59 @@ TEST(QuadrangulateEndpoint, BadInputPropagatesTypedErrors) {
     ASSERT_FALSE(e.where().empty());
     EXPECT_EQ(e.where()[0].pointer, "/curves");
   }
+}
+
+/// OBJ text of closed polygons (corner lists), each edge sampled every `step`; one `l` each.
+std::string obj_polygons(const std::vector<std::vector<std::array<double, 2>>>& polygons, double step) {
+  std::string v, l;
+  int n = 0;
+  for (const auto& poly : polygons) {
+    const int first = n + 1;
+    std::string line = "l";
+    for (size_t k = 0; k < poly.size(); ++k) {
+      const auto a = poly[k], b = poly[(k + 1) % poly.size()];
+      const int pieces = std::max(1, static_cast<int>(std::lround(std::hypot(b[0] - a[0], b[1] - a[1]) / step)));
+      for (int i = 0; i < pieces; ++i) {
+        const double t = static_cast<double>(i) / pieces;
+        v += "v " + std::to_string(a[0] + t * (b[0] - a[0])) + " " + std::to_string(a[1] + t * (b[1] - a[1])) + " 0\n";
+        line += " " + std::to_string(++n);
+      }
+    }
+    l += line + " " + std::to_string(first) + "\n";
+  }
+  return v + l;
+}
+
+TEST(QuadrangulateEndpoint, LeftOutFacesCarryTheirReason) {
+  // A unit square and, beside it, a comb-shaped loop (10 slots 0.1 wide, 0.8 deep) whose
+  // perimeter (~20) is over 5 diagonals of its 2 x 1 box: cycle finding leaves it out as
+  // winding round, and the response lists it after the square with the reason. The backs of
+  // both loops are borders of faces already listed and are not repeated.
+  std::vector<std::array<double, 2>> comb = {{2, 0}, {4, 0}, {4, 1}};
+  for (int i = 0; i < 10; ++i) {
+    const double x = 4 - 0.2 * i;
+    comb.push_back({x - 0.05, 1});
+    comb.push_back({x - 0.05, 0.2});
+    comb.push_back({x - 0.15, 0.2});
+    comb.push_back({x - 0.15, 1});
+  }
+  comb.push_back({2, 1});
+  const std::string obj = obj_polygons({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, comb}, 0.01);
+  const auto j = nlohmann::json::parse(quadrangulate_endpoint(obj, "model/obj", {}).body);
+  ASSERT_EQ(j["cycles"].size(), 2u) << j["cycles"].dump();
+  EXPECT_EQ(j["stats"]["cycles"], 2);
+  EXPECT_EQ(j["stats"]["unsurfaced_cycles"], 1);
+  EXPECT_FALSE(j["cycles"][0].contains("surfaced"));
+  EXPECT_FALSE(j["cycles"][0].contains("reason"));
+  EXPECT_EQ(j["cycles"][0]["patches"], 1);
+  const auto& left = j["cycles"][1];
+  EXPECT_EQ(left["surfaced"], false);
+  EXPECT_EQ(left["reason"], "winds around");
+  EXPECT_FALSE(left["problem"].get<std::string>().empty());
+  EXPECT_EQ(left["patches"], 0);
+  EXPECT_EQ(left["curves"].size(), 1u);
+  for (const auto& p : j["patches"]) EXPECT_EQ(p["cycle"], 0);
+  EXPECT_TRUE(j["stats"]["watertight"].get<bool>());
 }
 
 TEST(QuadrangulateEndpoint, ObjBodyOfASquare) {

@@ -36,8 +36,9 @@ TEST_P(SketchedNetwork, QuadrangulatesWithValidQuads) {
   const Expected e = GetParam();
   const quad::CurveNetwork input = shared_network(e.name);
   const quad::Quadrangulation q = quad::quadrangulate(input, {}, Deadline(60));
-  EXPECT_EQ(static_cast<int>(q.cycles.size()), e.cycles);
-  EXPECT_EQ(q.unsurfaced_cycles, e.unsurfaced);
+  // Found cycles first, then the faces cycle finding left out (unsurfaced, with a reason).
+  EXPECT_EQ(static_cast<int>(q.cycles.size()) - q.left_out_faces, e.cycles);
+  EXPECT_EQ(q.unsurfaced_cycles - q.left_out_faces, e.unsurfaced);
   EXPECT_GT(q.mesh.faces.size(), 0u);
   for (const auto& f : q.mesh.faces) ASSERT_EQ(f.size(), 4u);
   EXPECT_GT(q.min_scaled_jacobian, 0.0);  // no folded or degenerate quad
@@ -54,6 +55,9 @@ TEST_P(SketchedNetwork, QuadrangulatesWithValidQuads) {
       ++unsurfaced;
       EXPECT_FALSE(with_patches.count(static_cast<int>(c))) << c;
       EXPECT_FALSE(q.cycles[c].problem.empty()) << c;
+      EXPECT_FALSE(q.cycles[c].reason.empty()) << c;
+      const bool left_out = c + static_cast<size_t>(q.left_out_faces) >= q.cycles.size();
+      EXPECT_EQ(left_out, q.cycles[c].reason != "no quad layout" && q.cycles[c].reason != "quads fold") << c;
     }
   }
   EXPECT_EQ(unsurfaced, q.unsurfaced_cycles);
