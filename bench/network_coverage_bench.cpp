@@ -98,6 +98,8 @@ void run_find_cycles(benchmark::State& state, const std::string& path, int k) {
   state.counters["cycles"] = static_cast<double>(search.network.cycles.size());
   state.counters["left_out"] = static_cast<double>(search.left_out.size());
   state.counters["closed_gaps"] = search.closed_gaps;
+  state.counters["overtraced"] = search.consolidated_runs;
+  state.counters["overtrace_tol"] = search.overtrace_distance;
   state.counters["dangling"] = search.dropped_dangling;
 }
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/quad/overtraced_strokes.h"
 #include "core/union_find.h"
 
 namespace sketchlift::quad {
@@ -1106,6 +1107,11 @@ CycleSearch find_cycles(const CurveNetwork& input, const FindCyclesOptions& opti
   const Scale scale = network_scale(input, options);
   CurveNetwork network = input;
   network.cycles.clear();
+  OvertraceOptions overtrace;
+  overtrace.spacings = options.overtrace_spacings;
+  overtrace.max_distance = 0.02 * scale.diagonal;
+  const OvertraceResult consolidated = consolidate_overtraced_strokes(network, overtrace);
+  deadline.check("cycles");
   const int gaps = close_gaps(network, curve_infos(network, scale.tolerance), scale, options.max_gap);
   const std::vector<CurveInfo> info = curve_infos(network, scale.tolerance);
   const Junctions j = find_junctions(network, info, scale, deadline);
@@ -1139,6 +1145,8 @@ CycleSearch find_cycles(const CurveNetwork& input, const FindCyclesOptions& opti
   out.snapped_endpoints = snapped;
   out.dropped_dangling = dropped;
   out.closed_gaps = gaps;
+  out.consolidated_runs = consolidated.merged_runs;
+  out.overtrace_distance = consolidated.distance;
   if (out.network.cycles.empty())
     throw InvalidInput("/curves",
                        "the curves form no closed cycle (ends closer than " +

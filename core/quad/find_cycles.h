@@ -29,6 +29,10 @@ struct FindCyclesOptions {
   /// stops short of the curve it was drawn to; 0 or <= 1: off). On the shared spaceship
   /// network such gaps measure 1-4 tolerances. Ours.
   double max_gap = 4.0;
+  /// Strokes that run side by side within this many local sample spacings (capped at 2 % of
+  /// the bounding-box diagonal) are consolidated into one before anything else
+  /// (core/quad/overtraced_strokes.h; 0: off). Ours.
+  double overtrace_spacings = 2.0;
 };
 
 /// A traced face that was not kept as a cycle, and why.
@@ -49,10 +53,13 @@ struct CycleSearch {
   int dropped_dangling = 0;   ///< curves removed because they lead to an open end
   int closed_gaps = 0;        ///< curve ends extended onto a curve they stopped short of
   int dropped_thin = 0;       ///< faces left out as narrower than options.min_width
+  int consolidated_runs = 0;  ///< over-traced stretches merged into one stroke
+  double overtrace_distance = 0;  ///< median distance between the strokes merged (0: none)
   std::vector<LeftOutFace> left_out;  ///< traced faces not kept, with the reason
 };
 
-/// Extends curve ends that stop short of another curve (options.max_gap), snaps nearly
+/// Consolidates over-traced strokes (options.overtrace_spacings), extends curve ends that
+/// stop short of another curve (options.max_gap), snaps nearly
 /// touching curve ends into junctions, splits curves at T- and X-junctions, drops dangling
 /// chains, then traces the faces of a rotation system (edge ends ordered about a normal at
 /// each junction; every curve bounds at most two faces). Each junction's order and normal

@@ -67,34 +67,43 @@ TEST_P(SketchedNetwork, QuadrangulatesWithValidQuads) {
 }
 
 // Closed networks: every curve bounds two cycles, the mesh is watertight. The dress is a
-// closed network (top and hem discs split by one cross-section loop: 6 faces). Boat has 1
-// small face whose quads fold at the network's interval counts (reported as unsurfaced, never
-// meshed with folded quads; docs/design/quad_fallback.md). Iron's 34 faces include one of 11
-// curves whose quads fold: its hole leaves the mesh open and the interval counts around it
-// unequal (26 T-junctions). Spaceship's strokes that stop short are extended onto their
-// targets (48 faces); 8 of its faces have no valid layout and are reported.
+// closed network (top and hem discs split by one cross-section loop: 6 faces). Boat's
+// over-traced strokes are consolidated (59 faces); 2 are unsurfaced: a 25-curve face with no
+// valid layout and a small one whose quads fold (reported, never meshed with folded quads;
+// docs/design/quad_fallback.md). Iron's 34 faces include one of 11 curves whose quads fold:
+// its hole leaves the mesh open and the interval counts around it unequal (26 T-junctions).
+// Spaceship's strokes that stop short are extended onto their targets and its over-traced
+// ones consolidated (51 faces); 6 of its faces have no valid layout and are reported, and one
+// pair of patch sides is left unequal (1 T-junction).
 INSTANTIATE_TEST_SUITE_P(Shared, SketchedNetwork,
                          ::testing::Values(Expected{"box", 30, 0, true, 0},
                                            Expected{"torus", 16, 0, true, 0},
                                            Expected{"spherecylinder", 16, 0, true, 0},
                                            Expected{"dress", 6, 0, true, 0},
                                            Expected{"iron", 34, 1, false, 26},
-                                           Expected{"boat", 57, 1, true, 0},
-                                           Expected{"spaceship", 48, 8, true, 0}),
+                                           Expected{"boat", 59, 2, true, 0},
+                                           Expected{"spaceship", 51, 6, false, 1}),
                          [](const auto& info) { return std::string(info.param.name); });
 
-TEST(SketchedNetworks, OverTracedStrokesLeaveNoSliverCycles) {
-  // car, boat and spaceship have strokes drawn twice along each other; their slivers are
-  // left out, the real faces stay.
+TEST(SketchedNetworks, OverTracedStrokesAreConsolidated) {
+  // car, boat and spaceship have strokes drawn twice along each other (or back along
+  // themselves). Consolidated, most of their slivers are never traced; the filter leaves out
+  // the rest. Snapshot of the counts, with consolidation off for comparison.
   struct Case {
     const char* name;
     int cycles;
-    int min_thin;
+    int min_runs;
+    int thin, thin_unconsolidated;
   };
-  for (const Case& c : {Case{"car", 59, 8}, Case{"boat", 57, 20}, Case{"spaceship", 48, 10}}) {
-    const quad::CycleSearch s = quad::find_cycles(shared_network(c.name), {}, Deadline(60));
+  for (const Case& c : {Case{"car", 59, 4, 2, 8}, Case{"boat", 59, 4, 6, 27}, Case{"spaceship", 51, 9, 4, 14}}) {
+    const quad::CurveNetwork input = shared_network(c.name);
+    const quad::CycleSearch s = quad::find_cycles(input, {}, Deadline(60));
     EXPECT_EQ(static_cast<int>(s.network.cycles.size()), c.cycles) << c.name;
-    EXPECT_GE(s.dropped_thin, c.min_thin) << c.name;
+    EXPECT_GE(s.consolidated_runs, c.min_runs) << c.name;
+    EXPECT_EQ(s.dropped_thin, c.thin) << c.name;
+    quad::FindCyclesOptions off;
+    off.overtrace_spacings = 0;
+    EXPECT_EQ(quad::find_cycles(input, off, Deadline(60)).dropped_thin, c.thin_unconsolidated) << c.name;
     // Each curve bounds at most two faces.
     std::vector<int> uses(s.network.curves.size(), 0);
     for (const auto& cycle : s.network.cycles)

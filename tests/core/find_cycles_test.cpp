@@ -161,12 +161,22 @@ TEST(FindCycles, OverTracedEdgeGivesNoSliverFaces) {
   net.curves = {line("a", {0, 0, 0}, {1, 0, 0}, 50), line("b", {1, 0, 0}, {1, 1, 0}, 50),
                 line("c", {1, 1, 0}, {0, 1, 0}, 50), line("d", {0, 1, 0}, {0, 0, 0}, 50),
                 line("again", {0.1, 0.004, 0}, {0.9, 0.004, 0}, 40)};
-  const auto kept = find_cycles(net, {}, Deadline::never());
+  // The sliver filter on its own (consolidation off): the slivers are left out.
+  FindCyclesOptions filter_only;
+  filter_only.overtrace_spacings = 0;
+  const auto kept = find_cycles(net, filter_only, Deadline::never());
   EXPECT_GT(kept.dropped_thin, 0);
   ASSERT_EQ(kept.network.cycles.size(), 1u);  // the square
   expect_valid_cycles(kept.network);
   EXPECT_NEAR(std::abs(area_vector(kept.network, kept.network.cycles[0]).z()), 1.0, 0.01);
-  FindCyclesOptions all;
+  // By default the two strokes are consolidated first (core/quad/overtraced_strokes.h):
+  // no sliver is traced at all.
+  const auto merged = find_cycles(net, {}, Deadline::never());
+  EXPECT_EQ(merged.consolidated_runs, 1);
+  EXPECT_EQ(merged.dropped_thin, 0);
+  ASSERT_EQ(merged.network.cycles.size(), 1u);
+  expect_valid_cycles(merged.network);
+  FindCyclesOptions all = filter_only;
   all.min_width = 0;
   const auto slivers = find_cycles(net, all, Deadline::never());
   EXPECT_EQ(slivers.dropped_thin, 0);
@@ -334,7 +344,9 @@ TEST(FindCycles, LeftOutFacesSayWhy) {
   net.curves = {line("a", {0, 0, 0}, {1, 0, 0}, 50), line("b", {1, 0, 0}, {1, 1, 0}, 50),
                 line("c", {1, 1, 0}, {0, 1, 0}, 50), line("d", {0, 1, 0}, {0, 0, 0}, 50),
                 line("again", {0.1, 0.004, 0}, {0.9, 0.004, 0}, 40)};
-  const auto result = find_cycles(net, {}, Deadline::never());
+  FindCyclesOptions filter_only;  // not consolidated, so the slivers are traced
+  filter_only.overtrace_spacings = 0;
+  const auto result = find_cycles(net, filter_only, Deadline::never());
   int thin = 0;
   for (const LeftOutFace& f : result.left_out) {
     thin += f.reason == "thinner than min_width";
