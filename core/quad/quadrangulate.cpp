@@ -373,6 +373,8 @@ struct Pipeline {
 
   void prepare_cycles();
   void segment_cycles();
+  bool segment_general(int c);
+  std::vector<int> segment_starts(int c) const;
   void locate_segment_starts();
   void merge_breaks();
   void collect_breakpoints();
@@ -385,7 +387,8 @@ struct Pipeline {
   void sample_spans();
   void mesh_patch(size_t pi);
   void tidy_mesh();
-  void drop_folded_cycles();
+  bool drop_folded_cycles();
+  void lay_out_and_mesh();
   void report_left_out_faces();
   void report();
 
@@ -450,51 +453,60 @@ void Pipeline::segment_cycles() {
     if (corners.samples.size() != 4 || holes.has_holes[static_cast<size_t>(c)]) {
       // Not four-cornered: the general layouter (thesis 3.2, core/quad/cycle_layout.h);
       // its boundary vertices become this cycle's breakpoints.
-      CycleLayoutOptions lo;
-      lo.segmentation.corners = options.corners;
-      lo.snap_to_samples = true;
-      lo.error_pointer = cycle_where(c);
-      lo.fold_check_edge_length = h;
-      // No segment shorter than two sample spacings: the breaks are snapped to samples, and
-      // a small face of a dense sketch holds only 10-20 of them (docs/design/networks.md).
-      const double min_fraction = 2 * median_spacing(b) / b.length;
-      lo.refinement.min_segment_fraction = std::max(lo.refinement.min_segment_fraction, min_fraction);
-      lo.segmentation.min_segment_fraction = std::max(lo.segmentation.min_segment_fraction, min_fraction);
-      if (holes.has_holes[static_cast<size_t>(c)]) add_hole_layout_options(holes, c, b, lo);
-      try {
-        general[static_cast<size_t>(c)] = cycle_layout(b.points, b.step_start, lo, deadline);
-      } catch (const Unsolvable& e) {
-        // A cycle the request named must be surfaced; a found one is skipped and reported
-        // (CycleReport::surfaced), so one odd face does not fail the whole network.
-        if (!input.cycles.empty()) throw;
-        unsurfaced[static_cast<size_t>(c)] = std::make_pair(std::string("no quad layout"), std::string(e.what()));
-        corner_samples[static_cast<size_t>(c)].clear();
-        continue;
-      }
-      corner_samples[static_cast<size_t>(c)] = layout_boundary_samples(*general[static_cast<size_t>(c)], b);
+      segment_general(c);
     }
   }
 }
 
+/// Cycle c laid out by the general layouter; its boundary vertices become its breaks. A found cycle it cannot lay out is recorded in
+/// `unsurfaced`; a requested one throws. Returns whether it was laid out.
+bool Pipeline::segment_general(int c) {
+  const CycleBoundary& b = boundary[static_cast<size_t>(c)];
+  CycleLayoutOptions lo;
+  lo.segmentation.corners = options.corners;
+  lo.snap_to_samples = true;
+  lo.error_pointer = cycle_where(c);
+  lo.fold_check_edge_length = h;
+  // No segment shorter than two sample spacings: the breaks are snapped to samples, and
+  // a small face of a dense sketch holds only 10-20 of them (docs/design/networks.md).
+  const double min_fraction = 2 * median_spacing(b) / b.length;
+  lo.refinement.min_segment_fraction = std::max(lo.refinement.min_segment_fraction, min_fraction);
+  lo.segmentation.min_segment_fraction = std::max(lo.segmentation.min_segment_fraction, min_fraction);
+  if (holes.has_holes[static_cast<size_t>(c)]) add_hole_layout_options(holes, c, b, lo);
+  try {
+    general[static_cast<size_t>(c)] = cycle_layout(b.points, b.step_start, lo, deadline);
+  } catch (const Unsolvable& e) {
+    // A cycle the request named must be surfaced; a found one is skipped and reported
+    // (CycleReport::surfaced), so one odd face does not fail the whole network.
+    if (!input.cycles.empty()) throw;
+    unsurfaced[static_cast<size_t>(c)] = std::make_pair(std::string("no quad layout"), std::string(e.what()));
+    corner_samples[static_cast<size_t>(c)].clear();
+    return false;
+  }
+  corner_samples[static_cast<size_t>(c)] = layout_boundary_samples(*general[static_cast<size_t>(c)], b);
+  return true;
+}
+
+/// Boundary sample at the start of every segment of cycle c (reported, for diagnostics).
+std::vector<int> Pipeline::segment_starts(int c) const {
+  const auto& l = general[static_cast<size_t>(c)];
+  if (!l) return corner_samples[static_cast<size_t>(c)];
+  std::vector<int> out;
+  const Polyline3& pts = boundary[static_cast<size_t>(c)].points;
+  for (int k = 0; k < l->segments(); ++k) {
+    const Vec3 at = l->boundary.at(l->segmentation.start(k));
+    int best = 0;
+    for (size_t q = 1; q < pts.size(); ++q)
+      if ((pts[q] - at).squaredNorm() < (pts[static_cast<size_t>(best)] - at).squaredNorm()) best = static_cast<int>(q);
+    out.push_back(best);
+  }
+  return out;
+}
+
 void Pipeline::locate_segment_starts() {
-  // Boundary sample at the start of every segment (reported per cycle, for diagnostics).
   segment_samples.assign(static_cast<size_t>(n_cycles), {});
   segment_vertices.assign(static_cast<size_t>(n_cycles), {});
-  for (int c = 0; c < n_cycles; ++c) {
-    const auto& l = general[static_cast<size_t>(c)];
-    if (!l) {
-      segment_samples[static_cast<size_t>(c)] = corner_samples[static_cast<size_t>(c)];
-      continue;
-    }
-    const Polyline3& pts = boundary[static_cast<size_t>(c)].points;
-    for (int k = 0; k < l->segments(); ++k) {
-      const Vec3 at = l->boundary.at(l->segmentation.start(k));
-      int best = 0;
-      for (size_t q = 1; q < pts.size(); ++q)
-        if ((pts[q] - at).squaredNorm() < (pts[static_cast<size_t>(best)] - at).squaredNorm()) best = static_cast<int>(q);
-      segment_samples[static_cast<size_t>(c)].push_back(best);
-    }
-  }
+  for (int c = 0; c < n_cycles; ++c) segment_samples[static_cast<size_t>(c)] = segment_starts(c);
 }
 
 void Pipeline::merge_breaks() {
@@ -916,7 +928,7 @@ void Pipeline::tidy_mesh() {
     drop_cycles(result, segment_vertices, std::vector<char>(static_cast<size_t>(n_cycles), 0));
 }
 
-void Pipeline::drop_folded_cycles() {
+bool Pipeline::drop_folded_cycles() {
   // A cycle whose quads fold is never returned as if it were surfaced: a requested cycle is
   // Unsolvable at its pointer; a found one is left out and reported like one the layouter
   // could not surface (its layout does not fit the face). Folds: core/mesh/quad_quality.h.
@@ -932,10 +944,33 @@ void Pipeline::drop_folded_cycles() {
     const std::string why = "its quads fold (a scaled Jacobian <= 0, or quads facing opposite ways): the quad layout found does not fit this face";
     if (!input.cycles.empty()) throw Unsolvable(cycle_where(c), "cycle " + std::to_string(c) + ": " + why);
     segment_samples[static_cast<size_t>(c)].clear();
+    corner_samples[static_cast<size_t>(c)].clear();
     general[static_cast<size_t>(c)].reset();
     unsurfaced[static_cast<size_t>(c)] = std::make_pair(std::string("quads fold"), why);
   }
-  if (std::find(folded.begin(), folded.end(), 1) != folded.end()) drop_cycles(result, segment_vertices, folded);
+  const bool any = std::find(folded.begin(), folded.end(), 1) != folded.end();
+  if (any) drop_cycles(result, segment_vertices, folded);
+  return any;
+}
+
+/// Breakpoints, spans, patches, interval counts and mesh of the cycles not left out, from
+/// scratch (the segmentation stays).
+void Pipeline::lay_out_and_mesh() {
+  graph = SpanGraph{};
+  result.mesh = PolyMesh{};
+  result.patches.clear();
+  on_curve.clear();
+  for (auto& v : segment_vertices) v.clear();
+  collect_breakpoints();
+  build_nodes();
+  build_spans();
+  layout_patches();
+  timer.done("segmentation");
+  assign_counts();
+  timer.done("layout");
+  sample_spans();
+  for (size_t pi = 0; pi < patches.size(); ++pi) mesh_patch(pi);
+  tidy_mesh();
 }
 
 /// The faces find_cycles traced and did not keep, as unsurfaced cycles after the others.
@@ -1028,17 +1063,14 @@ Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const Quadrang
   P.segment_cycles();
   P.locate_segment_starts();
   P.merge_breaks();
-  P.collect_breakpoints();
-  P.build_nodes();
-  P.build_spans();
-  P.layout_patches();
-  P.timer.done("segmentation");
-  P.assign_counts();
-  P.timer.done("layout");
-  P.sample_spans();
-  for (size_t pi = 0; pi < P.patches.size(); ++pi) P.mesh_patch(pi);
-  P.tidy_mesh();
-  P.drop_folded_cycles();
+  P.lay_out_and_mesh();
+  // A found cycle whose quads fold is left out, and the network is laid out again without
+  // it: its breaks and interval constraints no longer bind its neighbours (they could leave
+  // sides unequal: T-junctions).
+  if (P.drop_folded_cycles()) {
+    P.lay_out_and_mesh();
+    P.drop_folded_cycles();
+  }
   P.report();
   P.timer.done("meshing");
   return std::move(P.result);

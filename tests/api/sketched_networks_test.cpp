@@ -71,18 +71,18 @@ TEST_P(SketchedNetwork, QuadrangulatesWithValidQuads) {
 // over-traced strokes are consolidated (59 faces); 2 are unsurfaced: a 25-curve face with no
 // valid layout and a small one whose quads fold (reported, never meshed with folded quads;
 // docs/design/quad_fallback.md). Iron's 34 faces include one of 11 curves whose quads fold:
-// its hole leaves the mesh open and the interval counts around it unequal (26 T-junctions).
-// Spaceship's strokes that stop short are extended onto their targets and its over-traced
-// ones consolidated (51 faces); 6 of its faces have no valid layout and are reported, and one
-// pair of patch sides is left unequal (1 T-junction).
+// it is left out and the rest laid out again without it, so its neighbours' sides stay equal
+// (no T-junction; the hole is its boundary). Spaceship's strokes that stop short are extended
+// onto their targets and its over-traced ones consolidated (51 faces); 6 of its faces have no
+// valid layout or fold, and are reported.
 INSTANTIATE_TEST_SUITE_P(Shared, SketchedNetwork,
                          ::testing::Values(Expected{"box", 30, 0, true, 0},
                                            Expected{"torus", 16, 0, true, 0},
                                            Expected{"spherecylinder", 16, 0, true, 0},
                                            Expected{"dress", 6, 0, true, 0},
-                                           Expected{"iron", 34, 1, false, 26},
+                                           Expected{"iron", 34, 1, true, 0},
                                            Expected{"boat", 59, 2, true, 0},
-                                           Expected{"spaceship", 51, 6, false, 1}),
+                                           Expected{"spaceship", 51, 6, true, 0}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(SketchedNetworks, OverTracedStrokesAreConsolidated) {
