@@ -166,7 +166,8 @@ std::vector<ConstraintSystem> constraint_systems(size_t n, const std::vector<Sum
 
 /// The thesis' integer program restricted to one system, solved by CBC from `count` (the
 /// greedy's counts, a feasible start). Writes the solution's counts into `count`; returns
-/// whether CBC proved it optimal. Throws what solve_ip() throws.
+/// whether CBC proved it optimal. Throws what solve_ip() throws, and DeadlineExceeded when
+/// the time limit, not the node limit, stopped CBC.
 bool solve_system(const ConstraintSystem& system, const std::vector<int>& lo,
                   const std::vector<SumConstraint>& constraints, const IntervalOptions& options,
                   double seconds, std::vector<int>& count) {
@@ -215,6 +216,11 @@ bool solve_system(const ConstraintSystem& system, const std::vector<int>& lo,
   o.max_nodes = options.solver_nodes;
   const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(start.data(), static_cast<Eigen::Index>(start.size()));
   const solve::IpSolution sol = solve::solve_ip(ip, o, nullptr, &x0);
+  if (sol.out_of_time) {
+    throw DeadlineExceeded("interval assignment: CBC's time limit (" + std::to_string(seconds) +
+                           " s) ran out after " + std::to_string(sol.nodes) + " of its " +
+                           std::to_string(options.solver_nodes) + " nodes");
+  }
   for (int s : system.spans) count[static_cast<size_t>(s)] = static_cast<int>(sol.x[var.at(s)]);
   return sol.status == solve::IpStatus::optimal;
 }
@@ -244,22 +250,25 @@ IntervalAssignment assign_intervals(const std::vector<int>& minimum,
   IntervalAssignment out;
   out.count = greedy_intervals(minimum, length, constraints, options, deadline);
   out.method = IntervalMethod::greedy;
-  const double budget = std::min(options.solver_seconds, 0.5 * deadline.remaining_seconds());
-  if (options.use_solver && budget >= options.solver_min_seconds) {
+  if (options.use_solver) {
+    const double budget = std::min(options.solver_seconds, deadline.remaining_seconds());
     std::vector<int> lo(n);
     for (size_t s = 0; s < n; ++s) lo[s] = std::max(minimum[s], 1);
     const Deadline::Clock::time_point begin = Deadline::Clock::now();
     bool all_optimal = true, all_solved = true;
     for (const ConstraintSystem& system : constraint_systems(n, constraints)) {
+      deadline.check("interval assignment");
       const double spent = std::chrono::duration<double>(Deadline::Clock::now() - begin).count();
-      if (budget - spent < options.solver_min_seconds) {
-        all_solved = false;
-        break;
+      if (spent >= budget) {
+        throw DeadlineExceeded("interval assignment: CBC's time limit (" + std::to_string(budget) +
+                               " s) ran out before every system was solved");
       }
       std::vector<int> count = out.count;
       try {
         all_optimal &= solve_system(system, lo, constraints, options, budget - spent, count);
-      } catch (const Error&) {  // CBC failed or ran out of time: this system keeps the greedy
+      } catch (const DeadlineExceeded&) {
+        throw;
+      } catch (const Error&) {  // CBC failed: this system keeps the greedy
         all_solved = false;
         continue;
       }

@@ -1,6 +1,7 @@
 // core/quad/interval_assignment.h — interval counts per curve span, equal across quad sides.
 #pragma once
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "core/deadline.h"
@@ -22,23 +23,23 @@ struct IntervalOptions {
   double mismatch_weight = 1000.0;
   /// Solve the thesis' integer program with CBC; false: the greedy alone (Ours).
   bool use_solver = true;
-  /// Wall-clock limit of CBC for the whole network, seconds (Ours: a safety bound). The node
-  /// limit below stops CBC first, even on a loaded machine, so the counts do not depend on
-  /// load. It never takes more than half of what the deadline leaves.
-  double solver_seconds = 2.0;
+  /// Wall-clock limit of CBC for the whole network, seconds (Ours): a safety bound only; the
+  /// deadline's remaining time applies when smaller. When it stops CBC before the node limit,
+  /// assign_intervals() throws DeadlineExceeded instead of returning counts that would depend
+  /// on machine load. Default: the deadline alone.
+  double solver_seconds = std::numeric_limits<double>::infinity();
   /// Branch-and-bound nodes per connected system of constraints (Ours): the deterministic
-  /// bound on CBC's work; the best assignment found within it is used.
+  /// bound on CBC's work, what stops it in normal operation; the best assignment found within
+  /// it is used.
   int solver_nodes = 500;
-  /// Below this many seconds left on the deadline CBC is not started (Ours).
-  double solver_min_seconds = 0.005;
 };
 
 /// How the counts were found.
 enum class IntervalMethod {
   optimal,   ///< every system of constraints solved to optimality by CBC
-  limited,   ///< CBC stopped on a node or time limit, or failed, in some system: there the
-             ///< best solution found, or the greedy's counts, are used
-  greedy,    ///< the greedy alone (solver off, deadline near, or CBC failed)
+  limited,   ///< CBC stopped on its node limit, or failed, in some system: there the best
+             ///< solution found, or the greedy's counts, are used
+  greedy,    ///< the greedy alone (solver off)
 };
 
 struct IntervalAssignment {
@@ -65,7 +66,7 @@ double interval_cost(const std::vector<int>& minimum, const std::vector<SumConst
 /// [m_s, upper]; per constraint two non-negative slacks and a binary "unequal" that bounds
 /// them), solved by CBC per connected system of constraints, started from the greedy below so
 /// it is never worse than it.
-/// Greedy (the fallback when the solver is off, the deadline is near or CBC fails):
+/// Greedy (the fallback when the solver is off or CBC fails):
 /// (1) union-find over constraints whose sides are single spans (those must be equal; the
 /// class takes the largest minimum), then (2) raise, on the smaller side of each unequal
 /// constraint, the span class sampled coarsest (largest length/count) among those whose
@@ -73,8 +74,9 @@ double interval_cost(const std::vector<int>& minimum, const std::vector<SumConst
 /// the constraints still unequal are dropped and the greedy restarts from the minimums (up
 /// to 4 rounds). Constraints that remain unequal (e.g. a = a + b) are reported in
 /// `violated`; the caller meshes those sides with the larger count and reports T-junctions.
-/// `length` (same size as `minimum`) ranks spans for the greedy's raises. Deterministic
-/// unless CBC's time limit fires. Checks `deadline`.
+/// `length` (same size as `minimum`) ranks spans for the greedy's raises. Deterministic: CBC
+/// stops on its node limit; throws DeadlineExceeded when the deadline or `solver_seconds`
+/// runs out first (a deadline event, never silently different counts).
 IntervalAssignment assign_intervals(const std::vector<int>& minimum,
                                     const std::vector<double>& length,
                                     const std::vector<SumConstraint>& constraints,

@@ -172,6 +172,7 @@ IpSolution solve_ip(const IntegerProgram& ip, const IpOptions& options, const De
   out.max_violation = ip.max_violation(out.x);
   out.status = model.isProvenOptimal() ? IpStatus::optimal : IpStatus::feasible;
   out.nodes = model.getNodeCount();
+  out.out_of_time = out.status == IpStatus::feasible && model.isSecondsLimitReached();
   if (out.max_violation > 1e-6) {
     throw Unsolvable("", "integer program: CBC's solution violates a constraint by " + std::to_string(out.max_violation));
   }

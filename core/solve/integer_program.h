@@ -53,7 +53,7 @@ class IpBuilder {
 struct IpOptions {
   /// Wall-clock limit for the branch and bound (Ours). The smaller of this and the
   /// deadline's remaining time applies. When it fires the best solution found is returned
-  /// (`optimal` false), so the answer may then depend on machine speed.
+  /// (`feasible`, `out_of_time` set), so the answer then depends on machine speed.
   double max_seconds = std::numeric_limits<double>::infinity();
   /// Branch-and-bound node limit (Ours): a deterministic bound on the work.
   int max_nodes = 100000;
@@ -73,6 +73,7 @@ struct IpSolution {
   double max_violation = 0.0; ///< of x, over rows, bounds and integrality
   IpStatus status = IpStatus::optimal;
   int nodes = 0;              ///< branch-and-bound nodes explored
+  bool out_of_time = false;   ///< the wall-clock limit stopped the search (not the node limit)
 };
 
 /// Solves `ip` with CBC (COIN-OR branch and cut over Clp; probing, Gomory, knapsack-cover,

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "api/curves_request.h"
+#include "core/errors.h"
 #include "core/eval/curve_coverage.h"
 #include "core/mesh/mesh_checks.h"
 #include "core/quad/find_cycles.h"
@@ -153,6 +154,31 @@ TEST(SketchedNetworks, IntegerProgramLeavesFewerTJunctionsThanTheGreedy) {
   EXPECT_EQ(check_mesh(s.mesh).t_junctions, s.t_junctions);
   EXPECT_EQ(s.unsurfaced_cycles, 0);
   EXPECT_GT(s.min_scaled_jacobian, 0.0);
+}
+
+TEST(SketchedNetworks, SpaceshipDoesNotDependOnTheSolversTimeBudget) {
+  // CBC's node limit is what stops it; its wall-clock limit is a safety bound. A budget too
+  // small for the node limit (as a loaded machine makes any budget) is a deadline event,
+  // never a different network: 0.05 s gave 7 unsurfaced cycles instead of 6 and 2538 quads
+  // instead of 2242 when it silently kept CBC's incumbent.
+  const quad::CurveNetwork input = shared_network("spaceship");
+  quad::QuadrangulateOptions tiny, generous;
+  tiny.intervals.solver_seconds = 0.05;
+  generous.intervals.solver_seconds = 600.0;
+  const quad::Quadrangulation d = quad::quadrangulate(input, {}, Deadline(600));
+  const quad::Quadrangulation g = quad::quadrangulate(input, generous, Deadline(600));
+  EXPECT_EQ(d.unsurfaced_cycles - d.left_out_faces, 6);
+  EXPECT_EQ(g.unsurfaced_cycles, d.unsurfaced_cycles);
+  EXPECT_EQ(g.mesh.faces.size(), d.mesh.faces.size());
+  EXPECT_TRUE(g.mesh.vertices == d.mesh.vertices);  // the same mesh, not only the same counts
+  EXPECT_EQ(g.t_junctions, d.t_junctions);
+  try {
+    const quad::Quadrangulation t = quad::quadrangulate(input, tiny, Deadline(600));
+    EXPECT_EQ(t.unsurfaced_cycles, d.unsurfaced_cycles);  // only if CBC finished in 0.05 s
+    EXPECT_EQ(t.mesh.faces.size(), d.mesh.faces.size());
+  } catch (const DeadlineExceeded& e) {
+    EXPECT_NE(std::string(e.what()).find("interval assignment"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/errors.h"
+
 namespace sketchlift::quad {
 namespace {
 
@@ -156,12 +158,18 @@ TEST(IntervalAssignment, SolverEqualisesWhatTheGreedyLeavesUnequal) {
   EXPECT_NEAR(a.cost, 2.0 / 3.0 + 4.0 / 6.0, 1e-9);
 }
 
-TEST(IntervalAssignment, NearDeadlineFallsBackToTheGreedy) {
+TEST(IntervalAssignment, TimeLimitBeforeTheNodeLimitIsADeadlineEvent) {
+  // Counts never depend on how fast the machine is: a wall-clock budget that runs out before
+  // CBC's node limit throws, it does not hand back the greedy's or an incumbent's counts.
+  const std::vector<SumConstraint> c{{{{{0}, {1, 2}}}}};
   IntervalOptions o;
-  o.solver_min_seconds = 1e9;  // no deadline ever leaves this much time
-  const IntervalAssignment a = assign_intervals({10, 3, 4}, {3.0, 1.0, 2.0}, {{{{{0}, {1, 2}}}}}, o, Deadline::never());
-  EXPECT_EQ(a.method, IntervalMethod::greedy);
-  EXPECT_EQ(a.count, (std::vector<int>{10, 4, 6}));
+  o.solver_seconds = 0.0;
+  EXPECT_THROW(assign_intervals({10, 3, 4}, {3.0, 1.0, 2.0}, c, o, Deadline::never()), DeadlineExceeded);
+  o.use_solver = false;  // the greedy alone takes no budget
+  EXPECT_EQ(assign_intervals({10, 3, 4}, {3.0, 1.0, 2.0}, c, o, Deadline::never()).count, (std::vector<int>{10, 4, 6}));
+  const IntervalAssignment a = assign_intervals({10, 3, 4}, {3.0, 1.0, 2.0}, c, {}, Deadline::never());
+  EXPECT_EQ(a.method, IntervalMethod::optimal);
+  EXPECT_TRUE(a.violated.empty());
 }
 
 TEST(IntervalAssignment, RejectsBadIndices) {
