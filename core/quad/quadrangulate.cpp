@@ -93,10 +93,6 @@ Polyline3 resample(const Polyline3& p, int n) {
   return out;
 }
 
-/// The network with its cycles found (curves snapped and split; quad/find_cycles.h).
-CurveNetwork find_network_cycles(const CurveNetwork& network, const Deadline& deadline) {
-  return find_cycles(network, FindCyclesOptions{}, deadline).network;
-}
 
 std::string cycle_where(int c) { return "/cycles/" + std::to_string(c); }
 
@@ -352,7 +348,9 @@ struct Pipeline {
   BridgedNetwork holes;
   std::vector<std::vector<int>> corner_samples, real_corners;  ///< real corners are never merged (3.3)
   std::vector<std::optional<CycleLayout>> general;
-  std::vector<std::optional<std::string>> unsurfaced;
+  /// Per cycle: why it is not surfaced ({reason, problem}; CycleReport::reason).
+  std::vector<std::optional<std::pair<std::string, std::string>>> unsurfaced;
+  std::vector<LeftOutFace> left_out;  ///< faces find_cycles traced and did not keep
   std::vector<std::vector<int>> segment_samples, segment_vertices;
   std::vector<std::map<int, int>> merged_breaks;
   size_t n_curves = 0;
@@ -375,6 +373,8 @@ struct Pipeline {
 
   void prepare_cycles();
   void segment_cycles();
+  bool segment_general(int c);
+  std::vector<int> segment_starts(int c) const;
   void locate_segment_starts();
   void merge_breaks();
   void collect_breakpoints();
@@ -387,7 +387,9 @@ struct Pipeline {
   void sample_spans();
   void mesh_patch(size_t pi);
   void tidy_mesh();
-  void drop_folded_cycles();
+  bool drop_folded_cycles();
+  void lay_out_and_mesh();
+  void report_left_out_faces();
   void report();
 
   bool is_break(int curve, int point) const {
@@ -405,7 +407,9 @@ void Pipeline::prepare_cycles() {
     throw InvalidInput("/holes", "holes name cycles by index: they need explicit cycles");
   }
   if (input.cycles.empty()) {
-    result.network = find_network_cycles(input, deadline);
+    CycleSearch search = find_cycles(input, FindCyclesOptions{}, deadline);
+    result.network = std::move(search.network);
+    left_out = std::move(search.left_out);
   } else {
     result.network = input;
   }
@@ -449,51 +453,60 @@ void Pipeline::segment_cycles() {
     if (corners.samples.size() != 4 || holes.has_holes[static_cast<size_t>(c)]) {
       // Not four-cornered: the general layouter (thesis 3.2, core/quad/cycle_layout.h);
       // its boundary vertices become this cycle's breakpoints.
-      CycleLayoutOptions lo;
-      lo.segmentation.corners = options.corners;
-      lo.snap_to_samples = true;
-      lo.error_pointer = cycle_where(c);
-      lo.fold_check_edge_length = h;
-      // No segment shorter than two sample spacings: the breaks are snapped to samples, and
-      // a small face of a dense sketch holds only 10-20 of them (docs/design/networks.md).
-      const double min_fraction = 2 * median_spacing(b) / b.length;
-      lo.refinement.min_segment_fraction = std::max(lo.refinement.min_segment_fraction, min_fraction);
-      lo.segmentation.min_segment_fraction = std::max(lo.segmentation.min_segment_fraction, min_fraction);
-      if (holes.has_holes[static_cast<size_t>(c)]) add_hole_layout_options(holes, c, b, lo);
-      try {
-        general[static_cast<size_t>(c)] = cycle_layout(b.points, b.step_start, lo, deadline);
-      } catch (const Unsolvable& e) {
-        // A cycle the request named must be surfaced; a found one is skipped and reported
-        // (CycleReport::surfaced), so one odd face does not fail the whole network.
-        if (!input.cycles.empty()) throw;
-        unsurfaced[static_cast<size_t>(c)] = e.what();
-        corner_samples[static_cast<size_t>(c)].clear();
-        continue;
-      }
-      corner_samples[static_cast<size_t>(c)] = layout_boundary_samples(*general[static_cast<size_t>(c)], b);
+      segment_general(c);
     }
   }
 }
 
+/// Cycle c laid out by the general layouter; its boundary vertices become its breaks. A found cycle it cannot lay out is recorded in
+/// `unsurfaced`; a requested one throws. Returns whether it was laid out.
+bool Pipeline::segment_general(int c) {
+  const CycleBoundary& b = boundary[static_cast<size_t>(c)];
+  CycleLayoutOptions lo;
+  lo.segmentation.corners = options.corners;
+  lo.snap_to_samples = true;
+  lo.error_pointer = cycle_where(c);
+  lo.fold_check_edge_length = h;
+  // No segment shorter than two sample spacings: the breaks are snapped to samples, and
+  // a small face of a dense sketch holds only 10-20 of them (docs/design/networks.md).
+  const double min_fraction = 2 * median_spacing(b) / b.length;
+  lo.refinement.min_segment_fraction = std::max(lo.refinement.min_segment_fraction, min_fraction);
+  lo.segmentation.min_segment_fraction = std::max(lo.segmentation.min_segment_fraction, min_fraction);
+  if (holes.has_holes[static_cast<size_t>(c)]) add_hole_layout_options(holes, c, b, lo);
+  try {
+    general[static_cast<size_t>(c)] = cycle_layout(b.points, b.step_start, lo, deadline);
+  } catch (const Unsolvable& e) {
+    // A cycle the request named must be surfaced; a found one is skipped and reported
+    // (CycleReport::surfaced), so one odd face does not fail the whole network.
+    if (!input.cycles.empty()) throw;
+    unsurfaced[static_cast<size_t>(c)] = std::make_pair(std::string("no quad layout"), std::string(e.what()));
+    corner_samples[static_cast<size_t>(c)].clear();
+    return false;
+  }
+  corner_samples[static_cast<size_t>(c)] = layout_boundary_samples(*general[static_cast<size_t>(c)], b);
+  return true;
+}
+
+/// Boundary sample at the start of every segment of cycle c (reported, for diagnostics).
+std::vector<int> Pipeline::segment_starts(int c) const {
+  const auto& l = general[static_cast<size_t>(c)];
+  if (!l) return corner_samples[static_cast<size_t>(c)];
+  std::vector<int> out;
+  const Polyline3& pts = boundary[static_cast<size_t>(c)].points;
+  for (int k = 0; k < l->segments(); ++k) {
+    const Vec3 at = l->boundary.at(l->segmentation.start(k));
+    int best = 0;
+    for (size_t q = 1; q < pts.size(); ++q)
+      if ((pts[q] - at).squaredNorm() < (pts[static_cast<size_t>(best)] - at).squaredNorm()) best = static_cast<int>(q);
+    out.push_back(best);
+  }
+  return out;
+}
+
 void Pipeline::locate_segment_starts() {
-  // Boundary sample at the start of every segment (reported per cycle, for diagnostics).
   segment_samples.assign(static_cast<size_t>(n_cycles), {});
   segment_vertices.assign(static_cast<size_t>(n_cycles), {});
-  for (int c = 0; c < n_cycles; ++c) {
-    const auto& l = general[static_cast<size_t>(c)];
-    if (!l) {
-      segment_samples[static_cast<size_t>(c)] = corner_samples[static_cast<size_t>(c)];
-      continue;
-    }
-    const Polyline3& pts = boundary[static_cast<size_t>(c)].points;
-    for (int k = 0; k < l->segments(); ++k) {
-      const Vec3 at = l->boundary.at(l->segmentation.start(k));
-      int best = 0;
-      for (size_t q = 1; q < pts.size(); ++q)
-        if ((pts[q] - at).squaredNorm() < (pts[static_cast<size_t>(best)] - at).squaredNorm()) best = static_cast<int>(q);
-      segment_samples[static_cast<size_t>(c)].push_back(best);
-    }
-  }
+  for (int c = 0; c < n_cycles; ++c) segment_samples[static_cast<size_t>(c)] = segment_starts(c);
 }
 
 void Pipeline::merge_breaks() {
@@ -915,7 +928,7 @@ void Pipeline::tidy_mesh() {
     drop_cycles(result, segment_vertices, std::vector<char>(static_cast<size_t>(n_cycles), 0));
 }
 
-void Pipeline::drop_folded_cycles() {
+bool Pipeline::drop_folded_cycles() {
   // A cycle whose quads fold is never returned as if it were surfaced: a requested cycle is
   // Unsolvable at its pointer; a found one is left out and reported like one the layouter
   // could not surface (its layout does not fit the face). Folds: core/mesh/quad_quality.h.
@@ -931,10 +944,68 @@ void Pipeline::drop_folded_cycles() {
     const std::string why = "its quads fold (a scaled Jacobian <= 0, or quads facing opposite ways): the quad layout found does not fit this face";
     if (!input.cycles.empty()) throw Unsolvable(cycle_where(c), "cycle " + std::to_string(c) + ": " + why);
     segment_samples[static_cast<size_t>(c)].clear();
+    corner_samples[static_cast<size_t>(c)].clear();
     general[static_cast<size_t>(c)].reset();
-    unsurfaced[static_cast<size_t>(c)] = why;
+    unsurfaced[static_cast<size_t>(c)] = std::make_pair(std::string("quads fold"), why);
   }
-  if (std::find(folded.begin(), folded.end(), 1) != folded.end()) drop_cycles(result, segment_vertices, folded);
+  const bool any = std::find(folded.begin(), folded.end(), 1) != folded.end();
+  if (any) drop_cycles(result, segment_vertices, folded);
+  return any;
+}
+
+/// Breakpoints, spans, patches, interval counts and mesh of the cycles not left out, from
+/// scratch (the segmentation stays).
+void Pipeline::lay_out_and_mesh() {
+  graph = SpanGraph{};
+  result.mesh = PolyMesh{};
+  result.patches.clear();
+  on_curve.clear();
+  for (auto& v : segment_vertices) v.clear();
+  collect_breakpoints();
+  build_nodes();
+  build_spans();
+  layout_patches();
+  timer.done("segmentation");
+  assign_counts();
+  timer.done("layout");
+  sample_spans();
+  for (size_t pi = 0; pi < patches.size(); ++pi) mesh_patch(pi);
+  tidy_mesh();
+}
+
+/// The faces find_cycles traced and did not keep, as unsurfaced cycles after the others.
+/// Not listed, as they add no face: the far side of a kept loop ("repeated"), and a loop
+/// that turns right along curves that all bound kept cycles or listed faces (the open
+/// border of the surface, e.g. the back of a lone flat loop).
+void Pipeline::report_left_out_faces() {
+  const CurveNetwork& net = result.network;
+  std::vector<char> bounds_kept(net.curves.size(), 0);
+  for (const Cycle& c : net.cycles)
+    for (const CurveRef& r : c) bounds_kept[static_cast<size_t>(r.curve)] = 1;
+  for (const LeftOutFace& f : left_out)
+    if (f.reason != "repeated" && f.reason != "turns right")
+      for (const CurveRef& r : f.curves) bounds_kept[static_cast<size_t>(r.curve)] = 1;
+  for (const LeftOutFace& f : left_out) {
+    if (f.reason == "repeated") continue;
+    const bool border = f.reason == "turns right" &&
+                        std::all_of(f.curves.begin(), f.curves.end(),
+                                    [&](const CurveRef& r) { return bounds_kept[static_cast<size_t>(r.curve)] != 0; });
+    if (border) continue;
+    CycleReport rep;
+    rep.curves = f.curves;
+    for (const CurveRef& r : f.curves) {
+      const Polyline3& pts = net.curves[static_cast<size_t>(r.curve)].points;
+      for (size_t k = 0; k + 1 < pts.size(); ++k) rep.boundary.push_back(r.reversed ? pts[pts.size() - 1 - k] : pts[k]);
+    }
+    rep.segments = 0;
+    rep.patches = 0;
+    rep.surfaced = false;
+    rep.reason = f.reason;
+    rep.problem = f.detail;
+    ++result.unsurfaced_cycles;
+    ++result.left_out_faces;
+    result.cycles.push_back(std::move(rep));
+  }
 }
 
 /// Stage "meshing", last step: the per-cycle reports and the mesh's own checks.
@@ -949,7 +1020,8 @@ void Pipeline::report() {
     rep.segment_vertices = segment_vertices[static_cast<size_t>(c)];
     if (const auto& u = unsurfaced[static_cast<size_t>(c)]) {
       rep.surfaced = false;
-      rep.problem = *u;
+      rep.reason = u->first;
+      rep.problem = u->second;
       ++result.unsurfaced_cycles;
     } else if (const auto& l = general[static_cast<size_t>(c)]) {
       rep.segments = l->segments();
@@ -971,6 +1043,7 @@ void Pipeline::report() {
     }
     result.cycles.push_back(std::move(rep));
   }
+  report_left_out_faces();
   if (!input.holes.empty()) {  // report the cycles as given, not their bridged pieces
     for (int c = 0; c < n_cycles; ++c) result.cycles[static_cast<size_t>(c)].curves = input.cycles[static_cast<size_t>(c)];
     result.network = input;
@@ -990,17 +1063,14 @@ Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const Quadrang
   P.segment_cycles();
   P.locate_segment_starts();
   P.merge_breaks();
-  P.collect_breakpoints();
-  P.build_nodes();
-  P.build_spans();
-  P.layout_patches();
-  P.timer.done("segmentation");
-  P.assign_counts();
-  P.timer.done("layout");
-  P.sample_spans();
-  for (size_t pi = 0; pi < P.patches.size(); ++pi) P.mesh_patch(pi);
-  P.tidy_mesh();
-  P.drop_folded_cycles();
+  P.lay_out_and_mesh();
+  // A found cycle whose quads fold is left out, and the network is laid out again without
+  // it: its breaks and interval constraints no longer bind its neighbours (they could leave
+  // sides unequal: T-junctions).
+  if (P.drop_folded_cycles()) {
+    P.lay_out_and_mesh();
+    P.drop_folded_cycles();
+  }
   P.report();
   P.timer.done("meshing");
   return std::move(P.result);

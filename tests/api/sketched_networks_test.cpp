@@ -7,6 +7,7 @@
 #include <string>
 
 #include "api/curves_request.h"
+#include "core/errors.h"
 #include "core/eval/curve_coverage.h"
 #include "core/mesh/mesh_checks.h"
 #include "core/quad/find_cycles.h"
@@ -36,8 +37,9 @@ TEST_P(SketchedNetwork, QuadrangulatesWithValidQuads) {
   const Expected e = GetParam();
   const quad::CurveNetwork input = shared_network(e.name);
   const quad::Quadrangulation q = quad::quadrangulate(input, {}, Deadline(600));
-  EXPECT_EQ(static_cast<int>(q.cycles.size()), e.cycles);
-  EXPECT_EQ(q.unsurfaced_cycles, e.unsurfaced);
+  // Found cycles first, then the faces cycle finding left out (unsurfaced, with a reason).
+  EXPECT_EQ(static_cast<int>(q.cycles.size()) - q.left_out_faces, e.cycles);
+  EXPECT_EQ(q.unsurfaced_cycles - q.left_out_faces, e.unsurfaced);
   EXPECT_GT(q.mesh.faces.size(), 0u);
   for (const auto& f : q.mesh.faces) ASSERT_EQ(f.size(), 4u);
   EXPECT_GT(q.min_scaled_jacobian, 0.0);  // no folded or degenerate quad
@@ -54,6 +56,9 @@ TEST_P(SketchedNetwork, QuadrangulatesWithValidQuads) {
       ++unsurfaced;
       EXPECT_FALSE(with_patches.count(static_cast<int>(c))) << c;
       EXPECT_FALSE(q.cycles[c].problem.empty()) << c;
+      EXPECT_FALSE(q.cycles[c].reason.empty()) << c;
+      const bool left_out = c + static_cast<size_t>(q.left_out_faces) >= q.cycles.size();
+      EXPECT_EQ(left_out, q.cycles[c].reason != "no quad layout" && q.cycles[c].reason != "quads fold") << c;
     }
   }
   EXPECT_EQ(unsurfaced, q.unsurfaced_cycles);
@@ -63,34 +68,43 @@ TEST_P(SketchedNetwork, QuadrangulatesWithValidQuads) {
 }
 
 // Closed networks: every curve bounds two cycles, the mesh is watertight. The dress is a
-// closed network (top and hem discs split by one cross-section loop: 6 faces). Boat has 1
-// small face whose quads fold at the network's interval counts (reported as unsurfaced, never
-// meshed with folded quads; docs/design/quad_fallback.md). Iron's 34 faces include one of 11
-// curves whose quads fold: its hole leaves the mesh open and the interval counts around it
-// unequal (26 T-junctions). Spaceship's strokes that stop short are extended onto their
-// targets (48 faces); 8 of its faces have no valid layout and are reported.
+// closed network (top and hem discs split by one cross-section loop: 6 faces). Boat's
+// over-traced strokes are consolidated (59 faces); 2 are unsurfaced: a 25-curve face with no
+// valid layout and a small one whose quads fold (reported, never meshed with folded quads;
+// docs/design/quad_fallback.md). Iron's 34 faces include one of 11 curves whose quads fold:
+// it is left out and the rest laid out again without it, so its neighbours' sides stay equal
+// (no T-junction; the hole is its boundary). Spaceship's strokes that stop short are extended
+// onto their targets and its over-traced ones consolidated (51 faces); 6 of its faces have no
+// valid layout or fold, and are reported.
 INSTANTIATE_TEST_SUITE_P(Shared, SketchedNetwork,
                          ::testing::Values(Expected{"box", 30, 0, true, 0},
                                            Expected{"torus", 16, 0, true, 0},
                                            Expected{"spherecylinder", 16, 0, true, 0},
                                            Expected{"dress", 6, 0, true, 0},
-                                           Expected{"iron", 34, 1, false, 26},
-                                           Expected{"boat", 57, 1, true, 0},
-                                           Expected{"spaceship", 48, 8, true, 0}),
+                                           Expected{"iron", 34, 1, true, 0},
+                                           Expected{"boat", 59, 2, true, 0},
+                                           Expected{"spaceship", 51, 6, true, 0}),
                          [](const auto& info) { return std::string(info.param.name); });
 
-TEST(SketchedNetworks, OverTracedStrokesLeaveNoSliverCycles) {
-  // car, boat and spaceship have strokes drawn twice along each other; their slivers are
-  // left out, the real faces stay.
+TEST(SketchedNetworks, OverTracedStrokesAreConsolidated) {
+  // car, boat and spaceship have strokes drawn twice along each other (or back along
+  // themselves). Consolidated, most of their slivers are never traced; the filter leaves out
+  // the rest. Snapshot of the counts, with consolidation off for comparison.
   struct Case {
     const char* name;
     int cycles;
-    int min_thin;
+    int min_runs;
+    int thin, thin_unconsolidated;
   };
-  for (const Case& c : {Case{"car", 59, 8}, Case{"boat", 57, 20}, Case{"spaceship", 48, 10}}) {
-    const quad::CycleSearch s = quad::find_cycles(shared_network(c.name), {}, Deadline(600));
+  for (const Case& c : {Case{"car", 59, 4, 2, 8}, Case{"boat", 59, 4, 6, 27}, Case{"spaceship", 51, 9, 4, 14}}) {
+    const quad::CurveNetwork input = shared_network(c.name);
+    const quad::CycleSearch s = quad::find_cycles(input, {}, Deadline(600));
     EXPECT_EQ(static_cast<int>(s.network.cycles.size()), c.cycles) << c.name;
-    EXPECT_GE(s.dropped_thin, c.min_thin) << c.name;
+    EXPECT_GE(s.consolidated_runs, c.min_runs) << c.name;
+    EXPECT_EQ(s.dropped_thin, c.thin) << c.name;
+    quad::FindCyclesOptions off;
+    off.overtrace_spacings = 0;
+    EXPECT_EQ(quad::find_cycles(input, off, Deadline(600)).dropped_thin, c.thin_unconsolidated) << c.name;
     // Each curve bounds at most two faces.
     std::vector<int> uses(s.network.curves.size(), 0);
     for (const auto& cycle : s.network.cycles)
@@ -140,6 +154,31 @@ TEST(SketchedNetworks, IntegerProgramLeavesFewerTJunctionsThanTheGreedy) {
   EXPECT_EQ(check_mesh(s.mesh).t_junctions, s.t_junctions);
   EXPECT_EQ(s.unsurfaced_cycles, 0);
   EXPECT_GT(s.min_scaled_jacobian, 0.0);
+}
+
+TEST(SketchedNetworks, SpaceshipDoesNotDependOnTheSolversTimeBudget) {
+  // CBC's node limit is what stops it; its wall-clock limit is a safety bound. A budget too
+  // small for the node limit (as a loaded machine makes any budget) is a deadline event,
+  // never a different network: 0.05 s gave 7 unsurfaced cycles instead of 6 and 2538 quads
+  // instead of 2242 when it silently kept CBC's incumbent.
+  const quad::CurveNetwork input = shared_network("spaceship");
+  quad::QuadrangulateOptions tiny, generous;
+  tiny.intervals.solver_seconds = 0.05;
+  generous.intervals.solver_seconds = 600.0;
+  const quad::Quadrangulation d = quad::quadrangulate(input, {}, Deadline(600));
+  const quad::Quadrangulation g = quad::quadrangulate(input, generous, Deadline(600));
+  EXPECT_EQ(d.unsurfaced_cycles - d.left_out_faces, 6);
+  EXPECT_EQ(g.unsurfaced_cycles, d.unsurfaced_cycles);
+  EXPECT_EQ(g.mesh.faces.size(), d.mesh.faces.size());
+  EXPECT_TRUE(g.mesh.vertices == d.mesh.vertices);  // the same mesh, not only the same counts
+  EXPECT_EQ(g.t_junctions, d.t_junctions);
+  try {
+    const quad::Quadrangulation t = quad::quadrangulate(input, tiny, Deadline(600));
+    EXPECT_EQ(t.unsurfaced_cycles, d.unsurfaced_cycles);  // only if CBC finished in 0.05 s
+    EXPECT_EQ(t.mesh.faces.size(), d.mesh.faces.size());
+  } catch (const DeadlineExceeded& e) {
+    EXPECT_NE(std::string(e.what()).find("interval assignment"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
