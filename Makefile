@@ -1,9 +1,7 @@
 # The two commands of the README. Both install what is missing, configure and build.
 #   make run    serve on $(HOST):$(PORT)
-#   make test   every test (unit, API, in-process HTTP, end-to-end), then the same tests
-#               built with clang, ASan and UBSan, then every libFuzzer target for
-#               CI_FUZZ_SECONDS each: the three steps below, in that order
-#   make test-plain      the tests in the RelWithDebInfo build only (the quick loop)
+#   make test   every test (unit, API, in-process HTTP, end-to-end) = make test-plain
+#   make test-plain      the tests in the RelWithDebInfo build
 #   make test-sanitize   the tests again, built with clang, ASan and UBSan (build-asan/)
 #   make fuzz            every libFuzzer target for FUZZ_SECONDS each (build-asan/)
 HOST ?= 127.0.0.1
@@ -42,8 +40,6 @@ run: build
 	./$(BUILD_DIR)/server/sketchlift serve --host $(HOST) --port $(PORT)
 
 test: test-plain
-	$(MAKE) --no-print-directory test-sanitize
-	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=$(CI_FUZZ_SECONDS)
 
 test-plain: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --timeout 600

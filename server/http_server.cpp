@@ -39,7 +39,22 @@ thread_local bool t_release_memory_after_response = false;
 /// outside the main arena: measured 68-165 MB at rest after 4 x 400k-quad GLB answers. With
 /// these, blocks of 1 MiB and more are mmapped (unmapped on free) and a top over 4 MiB is
 /// shrunk on free.
+/// Under AddressSanitizer glibc's allocator is not the one in use (its arenas were never set
+/// up, and malloc_trim crashes on them), so neither this nor the trim runs there.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kGlibcMalloc = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kGlibcMalloc = false;
+#else
+constexpr bool kGlibcMalloc = true;
+#endif
+#else
+constexpr bool kGlibcMalloc = true;
+#endif
+
 void fix_malloc_thresholds() {
+  if (!kGlibcMalloc) return;
   ::mallopt(M_MMAP_THRESHOLD, 1 << 20);
   ::mallopt(M_TRIM_THRESHOLD, 4 << 20);
 }
@@ -375,7 +390,7 @@ void HttpServer::Impl::serve(const ConnectionPtr& c) {
     const bool ok = server.serve_request(stream, last, closed);
     if (t_release_memory_after_response) {
       t_release_memory_after_response = false;
-      ::malloc_trim(0);
+      if (kGlibcMalloc) ::malloc_trim(0);
     }
     if (!ok || closed || last || t_close_after_response) {
       close_socket(c->fd);

@@ -79,6 +79,7 @@ BlockSolution solve_block(const RowMatrix& e, const Eigen::VectorXd& rhs, const 
   for (Eigen::Index i = 0; i < rows; ++i) {
     r[i] = rhs[b.rows[i]];
     for (RowMatrix::InnerIterator it(e, b.rows[i]); it; ++it) {
+      if (it.value() == 0.0) continue;  // stored zeros are not among the block's variables
       const auto col = std::lower_bound(b.variables.begin(), b.variables.end(), static_cast<int>(it.col()));
       m(i, col - b.variables.begin()) += it.value();
     }

@@ -17,7 +17,12 @@ TEST(Deadline, NeverExpiresWithoutLimit) {
 TEST(Deadline, ExpiresAfterItsTime) {
   const Deadline d(0.01);
   EXPECT_GT(d.remaining_seconds(), 0.0);
+  // Sanitizer builds stretch deadlines by SKETCHLIFT_TIME_SCALE (core/deadline.cpp).
+#ifdef SKETCHLIFT_TIME_SCALE
+  std::this_thread::sleep_for(std::chrono::milliseconds(20 * SKETCHLIFT_TIME_SCALE));
+#else
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
+#endif
   EXPECT_TRUE(d.expired());
   EXPECT_THROW(d.check("matching"), DeadlineExceeded);
 }

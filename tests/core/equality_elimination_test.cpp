@@ -51,6 +51,24 @@ TEST(EqualityElimination, LiftedPointsSatisfyTheEqualitiesAndKeepTheObjective) {
   }
 }
 
+// A coefficient stored as zero (written so, or cancelled by a repeated term) names no
+// variable of the row's block: x1 stays free and x0 is fixed at 1 (found by the sanitizer
+// pass, which caught a write one column past the block's matrix).
+TEST(EqualityElimination, StoredZeroCoefficientsAreNotVariablesOfTheBlock) {
+  QpBuilder b(3);
+  for (int i = 0; i < 3; ++i) b.add_squared({{i, 1.0}});
+  b.add_equality({{0, 1.0}, {1, 0.0}}, 1.0);
+  b.add_equality({{2, 1.0}, {1, 1.0}, {1, -1.0}}, 2.0);
+  const EliminatedProgram e = eliminate_equalities(b.build());
+  EXPECT_EQ(e.eliminated_rows, 2);
+  EXPECT_EQ(e.dependent_rows, 0);
+  ASSERT_EQ(e.reduced.variables(), 1);
+  const Eigen::VectorXd x = e.lift(Eigen::VectorXd::Constant(1, 0.5));
+  EXPECT_NEAR(x[0], 1.0, 1e-12);
+  EXPECT_NEAR(std::abs(x[1]), 0.5, 1e-12);
+  EXPECT_NEAR(x[2], 2.0, 1e-12);
+}
+
 TEST(EqualityElimination, ContradictingEqualitiesAreUnsolvable) {
   QpBuilder b(2);
   b.add_squared({{0, 1.0}});
