@@ -11,7 +11,6 @@ BUILD_TYPE ?= RelWithDebInfo
 JOBS ?= $(shell nproc)
 SANITIZE_DIR ?= build-asan
 FUZZ_SECONDS ?= 60
-CI_FUZZ_SECONDS ?= 20
 # The sanitizer pass skips the end-to-end tests that start whole servers, clones or images,
 # and the two kinds of measurement that instrumentation changes: memory handed back by
 # glibc's allocator (ASan replaces it) and 100 ms latency bounds.
