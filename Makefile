@@ -13,8 +13,8 @@ SANITIZE_DIR ?= build-asan
 FUZZ_SECONDS ?= 60
 # The sanitizer pass skips the end-to-end tests that start whole servers, clones or images,
 # and the two kinds of measurement that instrumentation changes: memory handed back by
-# glibc's allocator (ASan replaces it) and 100 ms latency bounds.
-SANITIZE_EXCLUDE ?= standalone_clone|nginx_front|openapi_contract|openapi_lint|k8s_manifests|runtime_image|MemoryAtRest|Within100ms
+# glibc's allocator (ASan replaces it), measured peak memory and 100 ms latency bounds.
+SANITIZE_EXCLUDE ?= standalone_clone|nginx_front|openapi_contract|openapi_lint|k8s_manifests|runtime_image|MemoryAtRest|MemoryEstimateTest.*MeasuredPeak|Within100ms
 # ccache hashes paths relative to the source root, and not the working directory, so a
 # second checkout below it (the standalone-clone test) reuses the objects of this one.
 export CCACHE_BASEDIR ?= $(CURDIR)
