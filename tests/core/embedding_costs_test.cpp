@@ -112,20 +112,24 @@ TEST(BoneCost, OrientationConstraintRejectsAFlippedBone) {
   EXPECT_GT(bone_cost(f.c, at(i, 1), far, (far.position - at(i, 1).position).norm()), 0.85);
 }
 
+/// The candidate 10 px along the normal of `sample`, on its side 1.
+Candidate beside_sample(const Fixture& f, int sample) {
+  Candidate c;
+  c.sample = sample;
+  c.side = 1;
+  c.contour = f.samples.samples[sample].contour;
+  c.chain = f.samples.samples[sample].chain;
+  c.position = f.samples.samples[sample].point + 10.0 * f.samples.samples[sample].normal;
+  return c;
+}
+
 TEST(BoneCost, StretchingCostsMoreThanForeshortening) {
   Drawing d;
   d.strokes.push_back({Vec2(0, 0), Vec2(200, 0)});
   d.closed.push_back(false);
   Fixture f(d);
   const auto& on = f.samples.stroke_samples[0];
-  auto at = [&](int sample) {
-    Candidate c;
-    c.sample = sample;
-    c.side = 1;
-    c.contour = f.samples.samples[sample].contour;
-    c.position = f.samples.samples[sample].point + 10.0 * f.samples.samples[sample].normal;
-    return c;
-  };
+  const auto at = [&](int sample) { return beside_sample(f, sample); };
   const Candidate a = at(on[on.size() / 4]), b = at(on[3 * on.size() / 4]);
   const double drawn = (a.position - b.position).norm();
   const double sigma = f.c.sigma();
@@ -141,15 +145,7 @@ TEST(BoneCost, StretchSaturatesAtOneWhileForeshorteningKeepsGrowing) {
   d.closed.push_back(false);
   Fixture f(d);
   const auto& on = f.samples.stroke_samples[0];
-  auto at = [&](int sample) {
-    Candidate c;
-    c.sample = sample;
-    c.side = 1;
-    c.contour = f.samples.samples[sample].contour;
-    c.chain = f.samples.samples[sample].chain;
-    c.position = f.samples.samples[sample].point + 10.0 * f.samples.samples[sample].normal;
-    return c;
-  };
+  const auto at = [&](int sample) { return beside_sample(f, sample); };
   const Candidate a = at(on[on.size() / 4]), b = at(on[3 * on.size() / 4]);
   const double drawn = (a.position - b.position).norm();
   const double sigma = f.c.sigma();
