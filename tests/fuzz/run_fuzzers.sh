@@ -7,10 +7,12 @@
 # (BUILD_DIR/fuzz/<target>/corpus); crashing, leaking or slow inputs are written to
 # BUILD_DIR/fuzz/<target>/ as crash-*, leak-*, timeout-*, slow-unit-*, oom-*. Copy one into
 # tests/fuzz/corpus/<target>/ (named crash_<what>) once it is fixed: ctest replays it.
+# FUZZ_SEED (default 0: libFuzzer picks one) fixes the seed, so that a run is repeatable.
 # Exit status: non-zero when any target found something.
 set -u
 build=${1:?usage: run_fuzzers.sh BUILD_DIR [SECONDS] [TARGET...]}
 seconds=${2:-60}
+seed=${FUZZ_SEED:-0}
 shift $(( $# >= 2 ? 2 : 1 ))
 here=$(cd "$(dirname "$0")" && pwd)
 targets=("$@")
@@ -25,8 +27,8 @@ for t in "${targets[@]}"; do
   mkdir -p "$out/corpus"
   max_len=16384
   case $t in gltf|pose_request|multipart) max_len=65536 ;; esac
-  echo "== $t: $seconds s"
-  "$bin" "$out/corpus" "$here/corpus/$t" -max_total_time="$seconds" -timeout=10 \
+  echo "== $t: $seconds s, seed $seed"
+  "$bin" "$out/corpus" "$here/corpus/$t" -max_total_time="$seconds" -seed="$seed" -timeout=10 \
       -rss_limit_mb=2048 -max_len=$max_len -print_final_stats=1 -artifact_prefix="$out/" \
       2> "$out/log.txt"
   rc=$?
