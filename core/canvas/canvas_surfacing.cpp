@@ -242,7 +242,8 @@ solve::QpSolution solve_with_ranges(const solve::QpBuilder& base, const std::vec
       // Each round starts at the previous round's optimum (the first at the program's
       // optimum without ranges, which the solver finds itself).
       const Eigen::VectorXd previous = sol.x;
-      sol = solve::solve_qp_sparse_interior_point(program, {}, deadline, previous.size() ? &previous : nullptr);
+      sol = solve::solve_qp_sparse_interior_point(program, o.interior_point, deadline,
+                                                  previous.size() ? &previous : nullptr);
     } else {
       solve::QpOptions qo;
       qo.tolerance = 1e-6;
@@ -265,6 +266,12 @@ solve::QpSolution solve_with_ranges(const solve::QpBuilder& base, const std::vec
 }
 
 }  // namespace
+
+solve::SparseInteriorPointOptions surfacing_interior_point() {
+  solve::SparseInteriorPointOptions o;
+  o.gap_tolerance = 1e-4;
+  return o;
+}
 
 SurfacedRings surface_rings(const CurveSkeleton& curve, const CanvasConnectivity& cn,
                             const Skeleton& skeleton, const SurfacingOptions& o,

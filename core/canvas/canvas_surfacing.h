@@ -8,12 +8,16 @@
 #include "core/canvas/curve_skeleton.h"
 #include "core/canvas/skeleton.h"
 #include "core/mesh/poly_mesh.h"
+#include "core/solve/sparse_interior_point.h"
 
 namespace sketchlift {
 class Deadline;
 }
 
 namespace sketchlift::canvas {
+
+/// SparseInteriorPointOptions with gap_tolerance 1e-4 (SurfacingOptions::interior_point).
+solve::SparseInteriorPointOptions surfacing_interior_point();
 
 struct SurfacingOptions {
   double circularity_weight = 25.0;  ///< w(r) = 25 exp(-(r / 2 sigma)^2) (thesis 4.4.3)
@@ -34,6 +38,13 @@ struct SurfacingOptions {
   /// Constraint-generation rounds after the first solve (without ranges); ranges still
   /// violated after them are reported (SurfacedRings::max_range_violation). Ours.
   int range_rounds = 1;
+  /// The interior-point solver's settings: it stops at a duality gap of 1e-4 of the
+  /// objective. On RiggedFigure standing that moves no vertex by more than 0.03 px from the
+  /// answer at complementarity 1e-9, in 20 iterations instead of 26; run to 1e-9 on
+  /// RiggedFigure crouching, the dual residual grew again as the complementarity vanished,
+  /// the solver reached its iteration limit and Ipopt took over (69 iterations, 11 s of CPU,
+  /// against 23 iterations now). Ours.
+  solve::SparseInteriorPointOptions interior_point = surfacing_interior_point();
   int smoothing_iterations = 3;      ///< Laplacian passes after the QP. Ours.
   double smoothing_step = 0.5;       ///< lambda of each pass. Ours.
   double contour_hold = 0.5;         ///< contour vertices keep this share of their solved position. Ours.

@@ -280,7 +280,8 @@ bool mehrotra(const QuadraticProgram& qp, const SparseInteriorPointOptions& o, c
                                     r.hi.size() ? r.hi.lpNorm<Eigen::Infinity>() : 0.0});
     if (!std::isfinite(primal) || !r.dual.allFinite()) break;
     if (primal <= o.tolerance * primal_scale && r.dual.lpNorm<Eigen::Infinity>() <= o.dual_tolerance * dual_scale &&
-        r.mu <= o.tolerance) {
+        (r.mu <= o.tolerance ||
+         (o.gap_tolerance > 0 && r.mu * pairs <= o.gap_tolerance * std::max(1.0, std::abs(qp.objective(v.x)))))) {
       out.x = v.x;
       out.iterations = it;
       return true;

@@ -9,10 +9,14 @@ namespace sketchlift::solve {
 
 struct SparseInteriorPointOptions {
   /// Converged when the primal residual (relative to the largest right-hand side) and the
-  /// mean complementarity are below `tolerance` and the dual residual (relative to the
-  /// largest gradient entry) below `dual_tolerance`.
+  /// mean complementarity are below `tolerance`, and the dual residual (relative to the
+  /// largest gradient entry) below `dual_tolerance`; or, when gap_tolerance > 0, the
+  /// residuals are that small and the duality gap (the sum of slack times multiplier, an
+  /// upper bound on the distance to the optimal objective) is below gap_tolerance times
+  /// max(1, |objective|), whatever the mean complementarity.
   double tolerance = 1e-9;
   double dual_tolerance = 1e-7;
+  double gap_tolerance = 0.0;
   /// Iterations before the program is handed to solve_qp (Ipopt), started at the last iterate.
   int max_iterations = 60;
   /// Quasi-definite regularisation of the reduced KKT matrix (primal +delta, dual -delta,

@@ -91,6 +91,34 @@ TEST(SparseInteriorPoint, AgreesWithIpoptOnRandomChains) {
   }
 }
 
+TEST(SparseInteriorPoint, GapToleranceStopsEarlierWithinItsBound) {
+  // The chain programs above, stopped once the duality gap is below 1e-4 of the objective:
+  // fewer iterations, an objective within that bound of the tight answer, and no range
+  // violated (the iterates are interior).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 3; ++trial) {
+    const int n = 300;
+    QpBuilder b(n);
+    for (int i = 0; i < n; ++i) b.add_squared({{i, 1.0}}, 10 * u(rng), 0.05);
+    for (int i = 0; i + 2 < n; ++i) b.add_squared({{i, 1.0}, {i + 1, -2.0}, {i + 2, 1.0}}, 0.0, 3.0);
+    for (int i = 0; i + 1 < n; ++i) {
+      const double mid = 0.3 * u(rng), half = 0.05 + 0.2 * std::abs(u(rng));
+      b.add_inequality({{i, 1.0}, {i + 1, -1.0}}, mid - half, mid + half);
+    }
+    const QuadraticProgram qp = b.build();
+    const QpSolution tight = solve_qp_sparse_interior_point(qp);
+    SparseInteriorPointOptions loose;
+    loose.gap_tolerance = 1e-4;
+    const QpSolution early = solve_qp_sparse_interior_point(qp, loose);
+    ASSERT_TRUE(tight.used_interior_point && early.used_interior_point);
+    EXPECT_LT(early.iterations, tight.iterations);
+    EXPECT_GE(early.objective, tight.objective - 1e-9 * std::abs(tight.objective));
+    EXPECT_LE(early.objective, tight.objective + 1e-4 * std::max(1.0, std::abs(tight.objective)));
+    EXPECT_EQ(early.max_violation, 0.0);
+  }
+}
+
 /// The equality pattern of the canvas surfacing QP (thesis 4.4.3): per ring (h, a0, b0, a1, b1),
 /// conformity pins a0 and a1 and, across the view direction, c h + s b0 = 0 and c h + s b1 = 0,
 /// where s is the ring axis' tilt out of the view plane (1e-2 .. 1e-5). For small s the two
