@@ -232,10 +232,18 @@ solve::QpSolution solve_with_ranges(const solve::QpBuilder& base, const std::vec
   // A range joins the working set once the answer comes within a quarter of its width of
   // a bound, so that one interior-point round usually settles all of them.
   std::vector<bool> working(ranges.size(), false);
-  solve::QpBuilder qp = base;
+  // The objective and the equalities are assembled once; each round replaces only the
+  // inequality rows (the working set).
+  solve::QuadraticProgram program = base.build();
+  solve::QpBuilder rows(program.variables());
   solve::QpSolution sol;
   for (int round = 0;; ++round) {
-    const solve::QuadraticProgram program = qp.build();
+    if (round > 0) {
+      solve::QuadraticProgram working_rows = rows.build();
+      program.inequality = std::move(working_rows.inequality);
+      program.inequality_lower = std::move(working_rows.inequality_lower);
+      program.inequality_upper = std::move(working_rows.inequality_upper);
+    }
     out.variables = program.variables();
     out.equalities = static_cast<int>(program.equality_rhs.size());
     if (o.solver == SurfacingOptions::Solver::sparse_interior_point) {
@@ -255,7 +263,7 @@ solve::QpSolution solve_with_ranges(const solve::QpBuilder& base, const std::vec
     for (std::size_t c = 0; c < ranges.size(); ++c)
       if (!working[c] && violation(ranges[c], sol.x) > -0.25 * (ranges[c].upper - ranges[c].lower)) {
         working[c] = true;
-        qp.add_inequality(ranges[c].terms, ranges[c].lower, ranges[c].upper);
+        rows.add_inequality(ranges[c].terms, ranges[c].lower, ranges[c].upper);
         ++added;
       }
     out.active_ranges += added;
