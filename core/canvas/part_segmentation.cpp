@@ -296,7 +296,12 @@ class Labeler {
       const bool ba = j.a.stroke == b.stroke && j.b.stroke == a.stroke;
       if (!ab && !ba) continue;
       const bool end_a = ab ? j.a.at_end : j.b.at_end, end_b = ab ? j.b.at_end : j.a.at_end;
-      if (arc_to(a, end_a) > limit || arc_to(b, end_b) > limit) continue;
+      // Either both hits lie near the join, or the arc through it is as short as scenario
+      // A allows on one stroke (a terminal bone's tip ray and side ray on the two strokes
+      // of a head outline).
+      const double through = arc_to(a, end_a) + arc_to(b, end_b);
+      const bool near_join = arc_to(a, end_a) <= limit && arc_to(b, end_b) <= limit;
+      if (!near_join && through > std::max(4 * mini_len, 3 * (a.point - b.point).norm())) continue;
       claim_to_end(a, end_a);
       claim_to_end(b, end_b);
       return true;

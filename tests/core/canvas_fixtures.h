@@ -63,6 +63,34 @@ inline Scene leg_behind_leg() {
   return s;
 }
 
+/// A round head (centre (100, 60), radius 40) drawn as two strokes that meet end to end:
+/// 0 the top arc (from 200 to 340 degrees, y down, so over the top), 1 the rest of the circle
+/// round the chin; 2-5 the sides of two arms hanging at x 10..30 and 170..190. Bones: 0 a
+/// short head bone neck (100, 110) -> (100, 95), nearest the viewer; deeper, 1 and 3 the
+/// shoulders from the neck out to x 20 and 180, 2 and 4 the arms down to y 290.
+inline Scene two_stroke_head() {
+  Scene s;
+  constexpr double kPi = 3.14159265358979323846;
+  auto arc = [&](double from_deg, double to_deg) {
+    Polyline2 line;
+    for (int k = 0; k <= 40; ++k) {
+      const double a = (from_deg + (to_deg - from_deg) * k / 40.0) * kPi / 180.0;
+      line.push_back(Vec2(100 + 40 * std::cos(a), 60 + 40 * std::sin(a)));
+    }
+    return line;
+  };
+  add(s.drawing, arc(200, 340), false);
+  add(s.drawing, arc(340, 560), false);
+  add(s.drawing, {{10, 105}, {10, 300}}, false);
+  add(s.drawing, {{30, 130}, {30, 300}}, false);
+  add(s.drawing, {{190, 105}, {190, 300}}, false);
+  add(s.drawing, {{170, 130}, {170, 300}}, false);
+  s.joints = {joint("neck", "", 100, 110, 50),         joint("head", "neck", 100, 95, 40),
+              joint("shoulder_l", "neck", 20, 115, 70), joint("hand_l", "shoulder_l", 20, 290, 70),
+              joint("shoulder_r", "neck", 180, 115, 70), joint("hand_r", "shoulder_r", 180, 290, 70)};
+  return s;
+}
+
 /// A straight two-bone arm (shoulder (40,100) -> elbow (120,100) -> hand (200,100), all at
 /// depth 50) inside one closed outline: a 30-wide band with half-disc ends.
 inline Scene straight_arm() {

@@ -77,6 +77,21 @@ TEST(PartSegmentation, SidesAreSeenWalkingTheBone) {
   EXPECT_EQ(bone_near(seg, scene.drawing, 0, {180, 115}), 1);
 }
 
+TEST(PartSegmentation, TerminalBoneKeepsItsTipAcrossAChainBreak) {
+  // The head bone's tip ray hits the top arc (stroke 0) and its last side rays hit the
+  // chin stroke (1): the two strokes meet end to end and the arc through the join is
+  // scenario A's, so the whole top arc is the head's, not the deeper shoulders'.
+  const testing::Scene scene = testing::two_stroke_head();
+  const Skeleton s = make_skeleton(scene.joints);
+  const PartSegmentation seg = segment_parts(scene.drawing, s);
+  const int head = 0;
+  EXPECT_EQ(bone_near(seg, scene.drawing, 0, {100, 20}), head);
+  EXPECT_EQ(bone_near(seg, scene.drawing, 0, {72, 32}), head);
+  EXPECT_EQ(bone_near(seg, scene.drawing, 0, {128, 32}), head);
+  EXPECT_EQ(bone_near(seg, scene.drawing, 1, {60, 60}), head);
+  EXPECT_EQ(bone_near(seg, scene.drawing, 1, {140, 60}), head);
+}
+
 TEST(PartSegmentation, StrokeFarFromEveryBoneIsNamed) {
   testing::Scene scene = testing::straight_arm();
   testing::add(scene.drawing, {{40, 400}, {200, 400}}, false);
