@@ -232,17 +232,26 @@ solve::QpSolution solve_with_ranges(const solve::QpBuilder& base, const std::vec
   // A range joins the working set once the answer comes within a quarter of its width of
   // a bound, so that one interior-point round usually settles all of them.
   std::vector<bool> working(ranges.size(), false);
-  solve::QpBuilder qp = base;
+  // The objective and the equalities are assembled once; each round replaces only the
+  // inequality rows (the working set).
+  solve::QuadraticProgram program = base.build();
+  solve::QpBuilder rows(program.variables());
   solve::QpSolution sol;
   for (int round = 0;; ++round) {
-    const solve::QuadraticProgram program = qp.build();
+    if (round > 0) {
+      solve::QuadraticProgram working_rows = rows.build();
+      program.inequality = std::move(working_rows.inequality);
+      program.inequality_lower = std::move(working_rows.inequality_lower);
+      program.inequality_upper = std::move(working_rows.inequality_upper);
+    }
     out.variables = program.variables();
     out.equalities = static_cast<int>(program.equality_rhs.size());
     if (o.solver == SurfacingOptions::Solver::sparse_interior_point) {
       // Each round starts at the previous round's optimum (the first at the program's
       // optimum without ranges, which the solver finds itself).
       const Eigen::VectorXd previous = sol.x;
-      sol = solve::solve_qp_sparse_interior_point(program, {}, deadline, previous.size() ? &previous : nullptr);
+      sol = solve::solve_qp_sparse_interior_point(program, o.interior_point, deadline,
+                                                  previous.size() ? &previous : nullptr);
     } else {
       solve::QpOptions qo;
       qo.tolerance = 1e-6;
@@ -254,7 +263,7 @@ solve::QpSolution solve_with_ranges(const solve::QpBuilder& base, const std::vec
     for (std::size_t c = 0; c < ranges.size(); ++c)
       if (!working[c] && violation(ranges[c], sol.x) > -0.25 * (ranges[c].upper - ranges[c].lower)) {
         working[c] = true;
-        qp.add_inequality(ranges[c].terms, ranges[c].lower, ranges[c].upper);
+        rows.add_inequality(ranges[c].terms, ranges[c].lower, ranges[c].upper);
         ++added;
       }
     out.active_ranges += added;
@@ -265,6 +274,12 @@ solve::QpSolution solve_with_ranges(const solve::QpBuilder& base, const std::vec
 }
 
 }  // namespace
+
+solve::SparseInteriorPointOptions surfacing_interior_point() {
+  solve::SparseInteriorPointOptions o;
+  o.gap_tolerance = 1e-4;
+  return o;
+}
 
 SurfacedRings surface_rings(const CurveSkeleton& curve, const CanvasConnectivity& cn,
                             const Skeleton& skeleton, const SurfacingOptions& o,
