@@ -83,7 +83,7 @@ Vec3 arc_midpoint(const Polyline3& p) {
 std::vector<int> patch_ring(const quad::Patch& p, const PolyMesh& mesh) {
   const int nu = p.grid[0], nv = p.grid[1];
   std::vector<int> ring;
-  if (nu < 1 || nv < 1 || p.first_face < 0 ||
+  if (p.transition || nu < 1 || nv < 1 || p.first_face < 0 ||
       static_cast<size_t>(p.first_face) + static_cast<size_t>(nu) * static_cast<size_t>(nv) > mesh.faces.size())
     return ring;
   auto face = [&](int i, int j) -> const std::vector<int>& {
@@ -140,7 +140,7 @@ std::string quad_diagnostics_svg(const quad::Quadrangulation& q, const QuadDiagn
       if (p.cycle == static_cast<int>(c)) patches.push_back(&p);
     std::set<std::pair<int, int>> edges;
     for (const quad::Patch* p : patches) {
-      const size_t count = static_cast<size_t>(std::max(0, p->grid[0])) * static_cast<size_t>(std::max(0, p->grid[1]));
+      const size_t count = static_cast<size_t>(std::max(0, p->face_count));
       for (size_t f = static_cast<size_t>(std::max(0, p->first_face));
            f < std::min(q.mesh.faces.size(), static_cast<size_t>(std::max(0, p->first_face)) + count); ++f) {
         const auto& face = q.mesh.faces[f];

@@ -6,6 +6,8 @@
 //   cycles       found cycles; unsurfaced: those the layouter could not surface or that fold
 //   left_out     traced faces cycle finding did not keep (listed in the response with a reason)
 //   quads, watertight, layout_ms (interval assignment's stage time)
+//   transitions  patches meshed as transition patches (core/quad/transition_patch.h)
+//   min_sj       smallest scaled Jacobian of the mesh
 // BM_Network runs the default pipeline (CBC interval assignment); BM_NetworkGreedyIntervals
 // the same with the greedy alone, for comparison. BM_FindCyclesDensity/<name>/<k> times
 // find_cycles alone on the network with k - 1 points inserted into every curve segment
@@ -68,6 +70,8 @@ void run_network(benchmark::State& state, const std::string& path, bool use_solv
   state.counters["left_out"] = result.left_out_faces;
   state.counters["quads"] = static_cast<double>(result.mesh.faces.size());
   state.counters["watertight"] = result.watertight ? 1 : 0;
+  state.counters["transitions"] = result.transition_patches;
+  state.counters["min_sj"] = result.min_scaled_jacobian;
   state.counters["layout_ms"] = layout_seconds * 1e3;
 }
 

@@ -166,11 +166,11 @@ std::vector<ConstraintSystem> constraint_systems(size_t n, const std::vector<Sum
 
 /// The thesis' integer program restricted to one system, solved by CBC from `count` (the
 /// greedy's counts, a feasible start). Writes the solution's counts into `count`; returns
-/// whether CBC proved it optimal. Throws what solve_ip() throws, and DeadlineExceeded when
+/// whether CBC proved it optimal. `even`: every mismatch is an even count. Throws what solve_ip() throws, and DeadlineExceeded when
 /// the time limit, not the node limit, stopped CBC.
 bool solve_system(const ConstraintSystem& system, const std::vector<int>& lo,
                   const std::vector<SumConstraint>& constraints, const IntervalOptions& options,
-                  double seconds, std::vector<int>& count) {
+                  double seconds, bool even, std::vector<int>& count) {
   // Every count stays below (1 + max_growth) x the largest minimum of its system, plus 8,
   // and above what the greedy gave it; the tighter the bound, the tighter the "unequal" rows.
   int largest = 1;
@@ -199,6 +199,15 @@ bool solve_system(const ConstraintSystem& system, const std::vector<int>& lo,
     // sides[0] - sides[1] + over - under = 0; the slacks are integral at every vertex.
     const int over = b.add_variable(0.0, std::numeric_limits<double>::infinity(), 1.0, false);
     const int under = b.add_variable(0.0, std::numeric_limits<double>::infinity(), 1.0, false);
+    if (even) {  // sides[0] - sides[1] = 2 y, y integer
+      solve::LinearTerms parity(row.begin(), row.end());
+      const double reach_count = static_cast<double>(upper) * std::max(reach, 1.0);
+      const int y = b.add_variable(-reach_count, reach_count, 0.0, true);
+      parity.push_back({y, -2.0});
+      b.add_equality(parity, 0.0);
+      start.resize(static_cast<size_t>(y) + 1, 0.0);
+      start[static_cast<size_t>(y)] = d / 2;  // not integral when d is odd: CBC then starts without it
+    }
     row.push_back({over, 1.0});
     row.push_back({under, -1.0});
     b.add_equality(row, 0.0);
@@ -206,9 +215,10 @@ bool solve_system(const ConstraintSystem& system, const std::vector<int>& lo,
     const double big = static_cast<double>(upper) * std::max(reach, 1.0);
     const int unequal = b.add_variable(0.0, 1.0, options.mismatch_weight, true);
     b.add_row({{over, 1.0}, {under, 1.0}, {unequal, -big}}, -std::numeric_limits<double>::infinity(), 0.0);
-    start.push_back(std::max(0.0, -d));
-    start.push_back(std::max(0.0, d));
-    start.push_back(d != 0.0 ? 1.0 : 0.0);
+    start.resize(static_cast<size_t>(unequal) + 1, 0.0);
+    start[static_cast<size_t>(over)] = std::max(0.0, -d);
+    start[static_cast<size_t>(under)] = std::max(0.0, d);
+    start[static_cast<size_t>(unequal)] = d != 0.0 ? 1.0 : 0.0;
   }
   const solve::IntegerProgram ip = b.build();
   solve::IpOptions o;
@@ -265,10 +275,25 @@ IntervalAssignment assign_intervals(const std::vector<int>& minimum,
       }
       std::vector<int> count = out.count;
       try {
-        all_optimal &= solve_system(system, lo, constraints, options, budget - spent, count);
+        all_optimal &= solve_system(system, lo, constraints, options, budget - spent, false, count);
       } catch (const DeadlineExceeded&) {
         throw;
       } catch (const Error&) {  // CBC failed: this system keeps the greedy
+        all_solved = false;
+        continue;
+      }
+      for (int s : system.spans) out.count[static_cast<size_t>(s)] = count[static_cast<size_t>(s)];
+      const bool odd = std::any_of(system.constraints.begin(), system.constraints.end(), [&](int k) {
+        return difference(constraints[static_cast<size_t>(k)], out.count) % 2 != 0;
+      });
+      if (!options.even_mismatch || !odd) continue;
+      const double spent_even = std::chrono::duration<double>(Deadline::Clock::now() - begin).count();
+      try {
+        const bool optimal = solve_system(system, lo, constraints, options, budget - spent_even, true, count);
+        all_optimal &= optimal;
+      } catch (const DeadlineExceeded&) {
+        throw;
+      } catch (const Error&) {  // CBC failed: this system keeps the odd mismatches
         all_solved = false;
         continue;
       }

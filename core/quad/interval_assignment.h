@@ -21,6 +21,12 @@ struct IntervalOptions {
   double max_growth = 2.0;
   /// w: cost of one interval of mismatch between opposite patch sides (thesis 3.3, w = 1000).
   double mismatch_weight = 1000.0;
+  /// A system whose solution leaves some sides unequal by an odd count is solved again with
+  /// every mismatch even, so that the mesher can join those sides with a transition patch (a
+  /// quad mesh of a disc has an even number of boundary edges; core/quad/transition_patch.h).
+  /// Ours; quadrangulate() turns it on when it meshes unequal sides as transition patches.
+  /// The greedy does not enforce it.
+  bool even_mismatch = false;
   /// Solve the thesis' integer program with CBC; false: the greedy alone (Ours).
   bool use_solver = true;
   /// Wall-clock limit of CBC for the whole network, seconds (Ours): a safety bound only; the

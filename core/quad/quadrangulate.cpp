@@ -23,6 +23,7 @@
 #include "core/quad/find_cycles.h"
 #include "core/quad/interior_loops.h"
 #include "core/quad/interval_assignment.h"
+#include "core/quad/transition_patch.h"
 #include "core/union_find.h"
 
 namespace sketchlift::quad {
@@ -266,7 +267,7 @@ void drop_cycles(Quadrangulation& result, std::vector<std::vector<int>>& segment
   for (Patch p : result.patches) {
     if (drop[static_cast<size_t>(p.cycle)]) continue;
     const int first = static_cast<int>(kept.faces.size());
-    for (int f = p.first_face; f < p.first_face + p.grid[0] * p.grid[1]; ++f)
+    for (int f = p.first_face; f < p.first_face + p.face_count; ++f)
       kept.faces.push_back(std::move(mesh.faces[static_cast<size_t>(f)]));
     p.first_face = first;
     kept_patches.push_back(p);
@@ -367,6 +368,7 @@ struct Pipeline {
   std::vector<std::vector<double>> span_t;    ///< per span: their arc-length fractions
   std::vector<char> on_curve;                 ///< per mesh vertex: lies on an input curve
   std::vector<char> violated;                 ///< per constraint: sides left unequal
+  std::vector<int> transition_irregular;      ///< per cycle: irregular vertices of its transition patches
 
   Pipeline(const CurveNetwork& in, const QuadrangulateOptions& opt, const Deadline& d)
       : input(in), options(opt), deadline(d), timer{opt} {}
@@ -383,12 +385,24 @@ struct Pipeline {
   std::vector<SpanUse> walk(int c, int from, int to) const;
   void general_patches(int c);
   void layout_patches();
-  void assign_counts();
+  void assign_counts(bool even);
   void sample_spans();
+  struct PatchSides {
+    std::array<std::vector<int>, 4> ids;     ///< mesh vertex ids, corner k to corner k + 1
+    std::array<std::vector<double>, 4> par;  ///< their arc-length fractions along the side
+    std::array<Polyline3, 4> full;           ///< the side at input resolution
+  };
+  PatchSides patch_sides(size_t pi) const;
+  void resample_unequal_sides(size_t pi, PatchSides& sides);
+  void add_transition_patch(size_t pi, const PatchSides& sides, const TransitionMesh& t);
+  void add_grid_patch(size_t pi, const PatchSides& sides);
   void mesh_patch(size_t pi);
   void tidy_mesh();
   bool drop_folded_cycles();
-  void lay_out_and_mesh();
+  void lay_out_and_mesh(bool even = false);
+  bool any_odd_mismatch() const;
+  std::vector<char> folded_cycles() const;
+  void make_mismatches_even();
   void report_left_out_faces();
   void report();
 
@@ -737,8 +751,9 @@ void Pipeline::layout_patches() {
 }
 
 /// Stage "layout": one interval count per span, equal on opposite sides of every patch
-/// (thesis 3.3; core/quad/interval_assignment.h).
-void Pipeline::assign_counts() {
+/// (thesis 3.3; core/quad/interval_assignment.h); `even`: sides left unequal differ by even
+/// counts where CBC can make them (IntervalOptions::even_mismatch).
+void Pipeline::assign_counts(bool even) {
   std::vector<int> minimum(graph.spans.size());
   std::vector<double> lengths(graph.spans.size());
   for (size_t s = 0; s < graph.spans.size(); ++s) {
@@ -777,7 +792,9 @@ void Pipeline::assign_counts() {
       constraints.push_back(std::move(sc));
     }
   }
-  counts = assign_intervals(minimum, lengths, constraints, options.intervals, deadline);
+  IntervalOptions io = options.intervals;
+  io.even_mismatch = even;
+  counts = assign_intervals(minimum, lengths, constraints, io, deadline);
   {
     double total = 0;
     for (const PatchLayout& p : patches) {
@@ -821,75 +838,103 @@ void Pipeline::sample_spans() {
   for (int k : counts.violated) violated[static_cast<size_t>(k)] = 1;
 }
 
-/// One patch meshed as a Coons grid on its four sides' samples.
-void Pipeline::mesh_patch(size_t pi) {
-  PolyMesh& mesh = result.mesh;
-  deadline.check("meshing");
+/// The mesh vertex ids along each side of patch pi, their arc-length parameters, and the
+/// side at input resolution.
+Pipeline::PatchSides Pipeline::patch_sides(size_t pi) const {
   const PatchLayout& patch = patches[pi];
-  std::array<std::vector<int>, 4> ids;
-  std::array<std::vector<double>, 4> par;
-  std::array<Polyline3, 4> full;  // the side at input resolution (for resampling)
+  PatchSides out;
   for (size_t side = 0; side < 4; ++side) {
-    double offset = 0;
-    const double side_len = [&] {
-      double l = 0;
-      for (const SpanUse& u : patch.sides[side]) l += graph.spans[static_cast<size_t>(u.span)].length;
-      return l;
-    }();
+    double offset = 0, side_len = 0;
+    for (const SpanUse& u : patch.sides[side]) side_len += graph.spans[static_cast<size_t>(u.span)].length;
     for (const SpanUse& u : patch.sides[side]) {
       const size_t s = static_cast<size_t>(u.span);
       const Span& sp = graph.spans[s];
       const size_t n = span_ids[s].size();
-      for (size_t k = ids[side].empty() ? 0 : 1; k < n; ++k) {
+      for (size_t k = out.ids[side].empty() ? 0 : 1; k < n; ++k) {
         const size_t kk = u.reversed ? n - 1 - k : k;
-        ids[side].push_back(span_ids[s][kk]);
+        out.ids[side].push_back(span_ids[s][kk]);
         const double t = u.reversed ? 1.0 - span_t[s][kk] : span_t[s][kk];
-        par[side].push_back((offset + t * sp.length) / side_len);
+        out.par[side].push_back((offset + t * sp.length) / side_len);
       }
-      for (size_t k = full[side].empty() ? 0 : 1; k < sp.points.size(); ++k) {
-        full[side].push_back(u.reversed ? sp.points[sp.points.size() - 1 - k] : sp.points[k]);
+      for (size_t k = out.full[side].empty() ? 0 : 1; k < sp.points.size(); ++k) {
+        out.full[side].push_back(u.reversed ? sp.points[sp.points.size() - 1 - k] : sp.points[k]);
       }
       offset += sp.length;
     }
-    par[side].back() = 1.0;
+    out.par[side].back() = 1.0;
   }
-  // A pair of opposite sides the assignment could not equalise: resample the coarser
-  // side on its own with the finer count (its vertices are then not shared: T-junctions).
+  return out;
+}
+
+/// A pair of opposite sides left unequal that no transition patch meshes: the coarser side
+/// resampled on its own with the finer count (its vertices are then not shared: T-junctions).
+void Pipeline::resample_unequal_sides(size_t pi, PatchSides& sides) {
+  PolyMesh& mesh = result.mesh;
   for (size_t pair = 0; pair < 2; ++pair) {
     if (!violated[2 * pi + pair]) continue;
     const size_t a = pair, b = pair + 2;
-    const size_t coarse = ids[a].size() < ids[b].size() ? a : b;
-    const int n = static_cast<int>(std::max(ids[a].size(), ids[b].size())) - 1;
-    const Polyline3 pts = resample(full[coarse], n);
-    const int first = ids[coarse].front(), last = ids[coarse].back();
-    ids[coarse].assign(1, first);
-    par[coarse].assign(1, 0.0);
+    const size_t coarse = sides.ids[a].size() < sides.ids[b].size() ? a : b;
+    const int n = static_cast<int>(std::max(sides.ids[a].size(), sides.ids[b].size())) - 1;
+    const Polyline3 pts = resample(sides.full[coarse], n);
+    const int first = sides.ids[coarse].front(), last = sides.ids[coarse].back();
+    sides.ids[coarse].assign(1, first);
+    sides.par[coarse].assign(1, 0.0);
     for (int k = 1; k < n; ++k) {
-      ids[coarse].push_back(static_cast<int>(mesh.vertices.size()));
+      sides.ids[coarse].push_back(static_cast<int>(mesh.vertices.size()));
       mesh.vertices.push_back(pts[static_cast<size_t>(k)]);
-      par[coarse].push_back(static_cast<double>(k) / n);
+      sides.par[coarse].push_back(static_cast<double>(k) / n);
     }
-    ids[coarse].push_back(last);
-    par[coarse].push_back(1.0);
+    sides.ids[coarse].push_back(last);
+    sides.par[coarse].push_back(1.0);
     on_curve.resize(mesh.vertices.size(), 0);  // a resampled side stays on its curve
-    for (int v : ids[coarse]) on_curve[static_cast<size_t>(v)] = 1;
+    for (int v : sides.ids[coarse]) on_curve[static_cast<size_t>(v)] = 1;
   }
+}
+
+/// Patch pi meshed by `t` (its local boundary vertices are the sides' samples in loop order).
+void Pipeline::add_transition_patch(size_t pi, const PatchSides& sides, const TransitionMesh& t) {
+  PolyMesh& mesh = result.mesh;
+  std::vector<int> id;
+  id.reserve(static_cast<size_t>(t.boundary_count) + t.interior.size());
+  for (size_t side = 0; side < 4; ++side)
+    id.insert(id.end(), sides.ids[side].begin(), sides.ids[side].end() - 1);
+  for (const Vec3& p : t.interior) {
+    id.push_back(static_cast<int>(mesh.vertices.size()));
+    mesh.vertices.push_back(p);
+  }
+  Patch out;
+  out.cycle = patches[pi].cycle;
+  out.first_face = static_cast<int>(mesh.faces.size());
+  for (const auto& f : t.faces)
+    mesh.faces.push_back({id[static_cast<size_t>(f[0])], id[static_cast<size_t>(f[1])], id[static_cast<size_t>(f[2])],
+                          id[static_cast<size_t>(f[3])]});
+  out.corners = {sides.ids[0].front(), sides.ids[1].front(), sides.ids[2].front(), sides.ids[3].front()};
+  out.grid = {static_cast<int>(sides.ids[0].size()) - 1, static_cast<int>(sides.ids[1].size()) - 1};
+  out.face_count = static_cast<int>(t.faces.size());
+  out.transition = true;
+  result.patches.push_back(out);
+  transition_irregular[static_cast<size_t>(out.cycle)] += t.irregular_vertices;
+}
+
+/// Patch pi meshed as a Coons grid on its sides' samples.
+void Pipeline::add_grid_patch(size_t pi, const PatchSides& sides) {
+  PolyMesh& mesh = result.mesh;
   CoonsBoundary cb;
   for (size_t side = 0; side < 4; ++side) {
-    for (int v : ids[side]) cb.sides[side].push_back(mesh.vertices[static_cast<size_t>(v)]);
-    cb.params[side] = par[side];
+    for (int v : sides.ids[side]) cb.sides[side].push_back(mesh.vertices[static_cast<size_t>(v)]);
+    cb.params[side] = sides.par[side];
   }
   const CoonsGrid grid = coons_patch(cb);
   const int nu = grid.nu, nv = grid.nv;
   std::vector<int> gid(static_cast<size_t>((nu + 1) * (nv + 1)), -1);
   auto g = [&](int i, int j) -> int& { return gid[static_cast<size_t>(j * (nu + 1) + i)]; };
   for (int i = 0; i <= nu; ++i) {
-    g(i, 0) = ids[0][static_cast<size_t>(i)];
-    g(i, nv) = ids[2][static_cast<size_t>(nu - i)];
+    g(i, 0) = sides.ids[0][static_cast<size_t>(i)];
+    g(i, nv) = sides.ids[2][static_cast<size_t>(nu - i)];
   }
   for (int j = 0; j <= nv; ++j) {
-    g(nu, j) = ids[1][static_cast<size_t>(j)];
-    g(0, j) = ids[3][static_cast<size_t>(nv - j)];
+    g(nu, j) = sides.ids[1][static_cast<size_t>(j)];
+    g(0, j) = sides.ids[3][static_cast<size_t>(nv - j)];
   }
   for (int j = 1; j < nv; ++j) {
     deadline.check("meshing");  // one patch may hold most of the mesh: check per row
@@ -903,11 +948,34 @@ void Pipeline::mesh_patch(size_t pi) {
     for (int i = 0; i < nu; ++i) mesh.faces.push_back({g(i, j), g(i + 1, j), g(i + 1, j + 1), g(i, j + 1)});
   }
   Patch out;
-  out.cycle = patch.cycle;
+  out.cycle = patches[pi].cycle;
   out.corners = {g(0, 0), g(nu, 0), g(nu, nv), g(0, nv)};
   out.grid = {nu, nv};
   out.first_face = first_face;
+  out.face_count = nu * nv;
   result.patches.push_back(out);
+}
+
+/// One patch: a Coons grid; a transition patch when one pair of its opposite sides was left
+/// unequal by the interval assignment (thesis 3.3, second stage; transition_patch.h); a grid
+/// over a resampled side, with T-junctions, when neither fits.
+void Pipeline::mesh_patch(size_t pi) {
+  deadline.check("meshing");
+  PatchSides sides = patch_sides(pi);
+  const bool unequal_u = violated[2 * pi] != 0, unequal_v = violated[2 * pi + 1] != 0;
+  if (unequal_u != unequal_v && options.transition_patches) {
+    CoonsBoundary cb;
+    for (size_t side = 0; side < 4; ++side) {
+      for (int v : sides.ids[side]) cb.sides[side].push_back(result.mesh.vertices[static_cast<size_t>(v)]);
+      cb.params[side] = sides.par[side];
+    }
+    if (const std::optional<TransitionMesh> t = transition_patch(cb)) {
+      add_transition_patch(pi, sides, *t);
+      return;
+    }
+  }
+  resample_unequal_sides(pi, sides);
+  add_grid_patch(pi, sides);
 }
 
 void Pipeline::tidy_mesh() {
@@ -917,7 +985,7 @@ void Pipeline::tidy_mesh() {
   {
     std::vector<int> face_cycle(mesh.faces.size(), -1);
     for (const Patch& p : result.patches)
-      std::fill_n(face_cycle.begin() + p.first_face, p.grid[0] * p.grid[1], p.cycle);
+      std::fill_n(face_cycle.begin() + p.first_face, p.face_count, p.cycle);
     on_curve.resize(mesh.vertices.size(), 0);
     untangle_folds(mesh, on_curve, face_cycle);
   }
@@ -928,17 +996,23 @@ void Pipeline::tidy_mesh() {
     drop_cycles(result, segment_vertices, std::vector<char>(static_cast<size_t>(n_cycles), 0));
 }
 
-bool Pipeline::drop_folded_cycles() {
-  // A cycle whose quads fold is never returned as if it were surfaced: a requested cycle is
-  // Unsolvable at its pointer; a found one is left out and reported like one the layouter
-  // could not surface (its layout does not fit the face). Folds: core/mesh/quad_quality.h.
+/// Per cycle: whether some of its quads fold (core/mesh/quad_quality.h).
+std::vector<char> Pipeline::folded_cycles() const {
   std::vector<int> face_cycle(result.mesh.faces.size(), -1);
   for (const Patch& p : result.patches)
-    std::fill_n(face_cycle.begin() + p.first_face, p.grid[0] * p.grid[1], p.cycle);
+    std::fill_n(face_cycle.begin() + p.first_face, p.face_count, p.cycle);
   const std::vector<char> folded_face = folded_faces(result.mesh, face_cycle);
   std::vector<char> folded(static_cast<size_t>(n_cycles), 0);
   for (size_t f = 0; f < folded_face.size(); ++f)
     if (folded_face[f] && face_cycle[f] >= 0) folded[static_cast<size_t>(face_cycle[f])] = 1;
+  return folded;
+}
+
+bool Pipeline::drop_folded_cycles() {
+  // A cycle whose quads fold is never returned as if it were surfaced: a requested cycle is
+  // Unsolvable at its pointer; a found one is left out and reported like one the layouter
+  // could not surface (its layout does not fit the face).
+  const std::vector<char> folded = folded_cycles();
   for (int c = 0; c < n_cycles; ++c) {
     if (!folded[static_cast<size_t>(c)]) continue;
     const std::string why = "its quads fold (a scaled Jacobian <= 0, or quads facing opposite ways): the quad layout found does not fit this face";
@@ -954,11 +1028,12 @@ bool Pipeline::drop_folded_cycles() {
 }
 
 /// Breakpoints, spans, patches, interval counts and mesh of the cycles not left out, from
-/// scratch (the segmentation stays).
-void Pipeline::lay_out_and_mesh() {
+/// scratch (the segmentation stays); `even` as for assign_counts().
+void Pipeline::lay_out_and_mesh(bool even) {
   graph = SpanGraph{};
   result.mesh = PolyMesh{};
   result.patches.clear();
+  transition_irregular.assign(static_cast<size_t>(n_cycles), 0);
   on_curve.clear();
   for (auto& v : segment_vertices) v.clear();
   collect_breakpoints();
@@ -966,11 +1041,32 @@ void Pipeline::lay_out_and_mesh() {
   build_spans();
   layout_patches();
   timer.done("segmentation");
-  assign_counts();
+  assign_counts(even);
   timer.done("layout");
   sample_spans();
   for (size_t pi = 0; pi < patches.size(); ++pi) mesh_patch(pi);
   tidy_mesh();
+}
+
+bool Pipeline::any_odd_mismatch() const {
+  for (int k : counts.violated) {
+    long long d = 0;
+    for (int s : constraints[static_cast<size_t>(k)].sides[0]) d += counts.count[static_cast<size_t>(s)];
+    for (int s : constraints[static_cast<size_t>(k)].sides[1]) d -= counts.count[static_cast<size_t>(s)];
+    if (d % 2 != 0) return true;
+  }
+  return false;
+}
+
+/// Thesis 3.3, second stage (Ours in the detail): sides the interval assignment leaves
+/// unequal are meshed as transition patches, which need an even difference. When some differ
+/// by an odd count, the network is laid out again with even mismatches; when that makes
+/// quads fold, the layout without them is kept (those sides keep their T-junctions).
+void Pipeline::make_mismatches_even() {
+  if (!options.transition_patches || !any_odd_mismatch()) return;
+  lay_out_and_mesh(true);
+  const std::vector<char> folded = folded_cycles();
+  if (std::find(folded.begin(), folded.end(), 1) != folded.end()) lay_out_and_mesh(false);
 }
 
 /// The faces find_cycles traced and did not keep, as unsurfaced cycles after the others.
@@ -1041,8 +1137,14 @@ void Pipeline::report() {
       rep.irregular_vertices = 0;
       rep.matching_cost = 0;  // the only pairing of four sides; nothing was matched
     }
+    if (rep.surfaced) {
+      rep.irregular_vertices += transition_irregular[static_cast<size_t>(c)];
+      irregular += transition_irregular[static_cast<size_t>(c)];
+    }
     result.cycles.push_back(std::move(rep));
   }
+  result.transition_patches = static_cast<int>(
+      std::count_if(result.patches.begin(), result.patches.end(), [](const Patch& p) { return p.transition; }));
   report_left_out_faces();
   if (!input.holes.empty()) {  // report the cycles as given, not their bridged pieces
     for (int c = 0; c < n_cycles; ++c) result.cycles[static_cast<size_t>(c)].curves = input.cycles[static_cast<size_t>(c)];
@@ -1071,6 +1173,7 @@ Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const Quadrang
     P.lay_out_and_mesh();
     P.drop_folded_cycles();
   }
+  P.make_mismatches_even();
   P.report();
   P.timer.done("meshing");
   return std::move(P.result);

@@ -30,6 +30,10 @@ struct QuadrangulateOptions {
   /// (thesis 3.3: 5 delta; the thesis' delta is the minimum spacing, ours the median, which a
   /// single doubled sample cannot drive to 0). 0 turns merging off.
   double break_merge_spacings = 5;
+  /// A patch one of whose pairs of opposite sides the interval assignment leaves unequal is
+  /// meshed as a transition patch (core/quad/transition_patch.h) instead of a grid over a
+  /// resampled side, which has T-junctions along it (thesis 3.3, second stage). Ours.
+  bool transition_patches = true;
   /// Network-wide interval assignment (thesis 3.3): CBC's integer program, greedy fallback.
   IntervalOptions intervals;
 };

@@ -18,6 +18,11 @@ struct Patch {
   /// Its nu * nv faces are mesh.faces[first_face ...], row by row: face (i, j) is
   /// first_face + j * nu + i, walked (i,j), (i+1,j), (i+1,j+1), (i,j+1).
   int first_face = 0;
+  /// Its faces are mesh.faces[first_face, first_face + face_count): nu * nv for a grid.
+  int face_count = 0;
+  /// A transition patch (core/quad/transition_patch.h): one pair of opposite sides differs
+  /// in count, `grid` holds the counts of sides 0 and 1, and the faces are not a grid.
+  bool transition = false;
 };
 
 /// What the solver decided for one cycle.
@@ -55,6 +60,10 @@ struct Quadrangulation {
   /// left-out faces of cycle finding (none when the request named its cycles).
   std::vector<CycleReport> cycles;
   int irregular_vertices = 0;
+  /// Pairs of opposite patch sides the interval assignment left unequal that were meshed as
+  /// transition patches (no T-junction; two irregular vertices per template, counted in
+  /// irregular_vertices).
+  int transition_patches = 0;
   int t_junctions = 0;
   bool watertight = false;
   int unsurfaced_cycles = 0;  ///< cycles with surfaced == false (never for requested cycles)

@@ -83,7 +83,8 @@ INSTANTIATE_TEST_SUITE_P(Shared, SketchedNetwork,
                                            Expected{"dress", 6, 0, true, 0},
                                            Expected{"iron", 34, 1, true, 0},
                                            Expected{"boat", 59, 2, true, 0},
-                                           Expected{"spaceship", 51, 6, true, 0}),
+                                           Expected{"spaceship", 51, 6, true, 0},
+                                           Expected{"sewing_machine", 34, 0, true, 0}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(SketchedNetworks, OverTracedStrokesAreConsolidated) {
@@ -130,11 +131,13 @@ TEST(SketchedNetworks, MergingCloseBreaksRemovesTJunctions) {
   // is moved onto it. On sewing_machine (34 cycles, many small general faces) that removes
   // short spans whose interval counts could not be equalised: fewer T-junctions, every cycle
   // still surfaced with valid quads.
+  // Transition patches are off in both: they would mesh the unequal sides without T-junctions.
   const quad::CurveNetwork input = shared_network("sewing_machine");
-  quad::QuadrangulateOptions off;
+  quad::QuadrangulateOptions off, on;
   off.break_merge_spacings = 0;
+  off.transition_patches = on.transition_patches = false;
   const quad::Quadrangulation without = quad::quadrangulate(input, off, Deadline(600));
-  const quad::Quadrangulation with = quad::quadrangulate(input, {}, Deadline(600));
+  const quad::Quadrangulation with = quad::quadrangulate(input, on, Deadline(600));
   EXPECT_LT(with.t_junctions, without.t_junctions);
   EXPECT_EQ(with.unsurfaced_cycles, 0);
   EXPECT_GT(with.min_scaled_jacobian, 0.0);
@@ -143,17 +146,57 @@ TEST(SketchedNetworks, MergingCloseBreaksRemovesTJunctions) {
 
 TEST(SketchedNetworks, IntegerProgramLeavesFewerTJunctionsThanTheGreedy) {
   // sewing_machine's interval constraints have no exact solution; the integer program
-  // (thesis 3.3) leaves fewer constraints unequal than the greedy, hence fewer T-junctions.
+  // (thesis 3.3) leaves fewer constraints unequal than the greedy, hence fewer T-junctions
+  // when the unequal sides are meshed over a resampled side (transition patches off).
   const quad::CurveNetwork input = shared_network("sewing_machine");
-  quad::QuadrangulateOptions greedy;
+  quad::QuadrangulateOptions greedy, solver;
   greedy.intervals.use_solver = false;
+  greedy.transition_patches = solver.transition_patches = false;
   const quad::Quadrangulation g = quad::quadrangulate(input, greedy, Deadline(600));
-  const quad::Quadrangulation s = quad::quadrangulate(input, {}, Deadline(600));
+  const quad::Quadrangulation s = quad::quadrangulate(input, solver, Deadline(600));
   EXPECT_LT(s.t_junctions, g.t_junctions);
   EXPECT_GT(s.t_junctions, 0);  // what stays is reported, not hidden
   EXPECT_EQ(check_mesh(s.mesh).t_junctions, s.t_junctions);
   EXPECT_EQ(s.unsurfaced_cycles, 0);
   EXPECT_GT(s.min_scaled_jacobian, 0.0);
+}
+
+TEST(SketchedNetworks, TransitionPatchesLeaveSewingMachineWatertight) {
+  // sewing_machine's interval constraints have no exact solution: two rings of four-sided
+  // faces each close onto a face whose opposite side is split by a neighbour's corner, so one
+  // pair of opposite sides per ring must differ. Over a resampled side those pairs leave
+  // T-junctions; as transition patches (thesis 3.3, second stage) they leave none, every face
+  // is surfaced and the mesh's own check finds it closed and manifold.
+  const quad::CurveNetwork input = shared_network("sewing_machine");
+  quad::QuadrangulateOptions off;
+  off.transition_patches = false;
+  const quad::Quadrangulation before = quad::quadrangulate(input, off, Deadline(600));
+  const quad::Quadrangulation after = quad::quadrangulate(input, {}, Deadline(600));
+  const MeshCheck b = check_mesh(before.mesh), a = check_mesh(after.mesh);
+  EXPECT_GT(b.t_junctions, 0);
+  EXPECT_FALSE(b.watertight);
+  EXPECT_EQ(before.transition_patches, 0);
+  EXPECT_EQ(a.t_junctions, 0);
+  EXPECT_TRUE(a.watertight);
+  EXPECT_TRUE(after.watertight);
+  EXPECT_EQ(a.boundary_edges, 0);  // a closed network: no open border
+  EXPECT_EQ(a.non_manifold_edges, 0);
+  EXPECT_GE(after.transition_patches, 1);
+  EXPECT_EQ(after.unsurfaced_cycles, 0);
+  EXPECT_GT(after.min_scaled_jacobian, 0.0);
+  std::vector<Polyline3> curves;
+  for (const quad::Curve& c : input.curves) curves.push_back(c.points);
+  EXPECT_GE(eval::curve_coverage(curves, after.mesh).share, 0.999);
+  int transitions = 0;
+  for (const quad::Patch& p : after.patches) {
+    if (!p.transition) {
+      EXPECT_EQ(p.face_count, p.grid[0] * p.grid[1]);
+      continue;
+    }
+    ++transitions;
+    EXPECT_GT(p.face_count, 0);
+  }
+  EXPECT_EQ(transitions, after.transition_patches);
 }
 
 TEST(SketchedNetworks, SpaceshipDoesNotDependOnTheSolversTimeBudget) {

@@ -142,6 +142,87 @@ TEST(IntervalAssignment, CountsAreOptimalOnRandomSmallSystems) {
   EXPECT_GT(greedy_worse, 0);  // the instances include ones the greedy gets wrong
 }
 
+/// Smallest interval_cost() over the same box as brute_force_cost(), among the counts whose
+/// constraints all differ by even amounts.
+double brute_force_even_cost(const std::vector<int>& minimum, const std::vector<SumConstraint>& c, int reach) {
+  const size_t n = minimum.size();
+  std::vector<int> count(n);
+  for (size_t s = 0; s < n; ++s) count[s] = std::max(minimum[s], 1);
+  auto even = [&] {
+    for (const SumConstraint& k : c) {
+      long long d = 0;
+      for (int s : k.sides[0]) d += count[static_cast<size_t>(s)];
+      for (int s : k.sides[1]) d -= count[static_cast<size_t>(s)];
+      if (d % 2 != 0) return false;
+    }
+    return true;
+  };
+  double best = even() ? interval_cost(minimum, c, count) : INFINITY;
+  for (;;) {
+    size_t s = 0;
+    while (s < n && count[s] == std::max(minimum[s], 1) + reach) {
+      count[s] = std::max(minimum[s], 1);
+      ++s;
+    }
+    if (s == n) return best;
+    ++count[s];
+    if (even()) best = std::min(best, interval_cost(minimum, c, count));
+  }
+}
+
+TEST(IntervalAssignment, EvenMismatchMakesAnOddConflictEven) {
+  // a = a + b: b >= 1 is the mismatch. With even mismatches b takes 2 (a raise of 1 over its
+  // minimum of 1), the same constraint stays unequal, now by 2.
+  IntervalOptions even;
+  even.even_mismatch = true;
+  const IntervalAssignment a = assign_intervals({5, 1}, {1, 1}, {{{{{0}, {0, 1}}}}}, even, Deadline::never());
+  EXPECT_EQ(a.count, (std::vector<int>{5, 2}));
+  EXPECT_EQ(a.violated, (std::vector<int>{0}));
+  EXPECT_NEAR(a.cost, 1000.0 + 2.0 + 1.0, 1e-9);
+  // A system whose mismatch is already even is solved as without the option.
+  const IntervalAssignment b =
+      assign_intervals({4, 6, 1}, {1, 1, 1}, {{{{{0}, {1, 2}}}}, {{{{1}, {0, 2}}}}}, even, Deadline::never());
+  EXPECT_EQ(b.count, (std::vector<int>{5, 6, 1}));
+}
+
+TEST(IntervalAssignment, EvenMismatchCountsAreOptimalOnRandomSmallSystems) {
+  // As CountsAreOptimalOnRandomSmallSystems, against enumeration restricted to even
+  // mismatches; some instances have an odd mismatch at the unrestricted optimum.
+  std::mt19937 rng(20261219);
+  std::uniform_int_distribution<int> min_dist(1, 6), span(0, 3), side_size(1, 3);
+  IntervalOptions even;
+  even.even_mismatch = true;
+  int odd_at_optimum = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<int> minimum(4);
+    for (int& m : minimum) m = min_dist(rng);
+    std::vector<SumConstraint> c(3);
+    for (SumConstraint& k : c)
+      for (auto& side : k.sides) {
+        const int size = side_size(rng);
+        for (int i = 0; i < size; ++i) side.push_back(span(rng));
+      }
+    const std::vector<double> length(minimum.begin(), minimum.end());
+    constexpr int kReach = 16;
+    const IntervalAssignment a = assign_intervals(minimum, length, c, even, Deadline::never());
+    // Never worse than the best even assignment in the box; equal to it when inside the box.
+    const double best = brute_force_even_cost(minimum, c, kReach);
+    bool inside = true;
+    for (size_t s = 0; s < 4; ++s) inside = inside && a.count[s] <= std::max(minimum[s], 1) + kReach;
+    EXPECT_LE(a.cost, best + 1e-6) << "trial " << trial;
+    if (inside) EXPECT_NEAR(a.cost, best, 1e-6) << "trial " << trial;
+    for (const SumConstraint& k : c) {
+      long long d = 0;
+      for (int s : k.sides[0]) d += a.count[static_cast<size_t>(s)];
+      for (int s : k.sides[1]) d -= a.count[static_cast<size_t>(s)];
+      EXPECT_EQ(d % 2, 0) << "trial " << trial;
+    }
+    const IntervalAssignment free = assign_intervals(minimum, length, c, {}, Deadline::never());
+    if (free.cost + 1e-6 < a.cost) ++odd_at_optimum;
+  }
+  EXPECT_GT(odd_at_optimum, 0);
+}
+
 TEST(IntervalAssignment, SolverEqualisesWhatTheGreedyLeavesUnequal) {
   // {2} = {0, 3}, {1, 0} = {2}, {3} = {0}, minimums 5, 3, 6, 5: span 2 must be 2 x span 0 and
   // span 1 + span 0. The greedy raises span 0 on the short side of the second constraint
