@@ -13,7 +13,8 @@
 // find_cycles alone on the network with k - 1 points inserted into every curve segment
 // (k = 1, 10): the cost as the input grows, with counters points, cycles, left_out (traced
 // faces not kept), closed_gaps and dangling.
-// Run: build/bench/network_coverage_bench --benchmark_counters_tabular=true
+// Run: build/bench/network_coverage_bench --benchmark_counters_tabular=true (the deadline is
+// 600 s wall: CPU time is the measure on a loaded machine)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -57,7 +58,7 @@ void run_network(benchmark::State& state, const std::string& path, bool use_solv
   };
   quad::Quadrangulation result;
   for (auto _ : state) {
-    result = quad::quadrangulate(request.network, request.options, Deadline(30.0));
+    result = quad::quadrangulate(request.network, request.options, Deadline(600.0));
     benchmark::DoNotOptimize(result.mesh.faces.size());
   }
   std::vector<Polyline3> curves;
