@@ -44,9 +44,109 @@ double angle_at(const Vec2& centre, const Vec2& a, const Vec2& b) {
   return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
 }
 
+namespace {
+
+/// The matched samples of a location (sorted, unique): aligned plus the originating sample.
+void matched_samples(const Candidate& c, std::vector<int>& out) {
+  out = c.aligned;
+  if (c.sample >= 0 && !std::binary_search(out.begin(), out.end(), c.sample))
+    out.insert(std::lower_bound(out.begin(), out.end(), c.sample), c.sample);
+}
+
+}  // namespace
+
+BoneContour bone_contour(const ContourSamples& cs, const Candidate& a, const Candidate& b) {
+  BoneContour out;
+  thread_local std::vector<int> ma, mb;
+  matched_samples(a, ma);
+  matched_samples(b, mb);
+  if (ma.empty() || mb.empty()) return out;
+  // Samples are numbered stroke by stroke in arc order, so sorted indices are grouped by
+  // stroke: walk both lists stroke by stroke.
+  size_t i = 0, j = 0;
+  while (i < ma.size() && j < mb.size()) {
+    const int sa = cs.samples[ma[i]].stroke, sb = cs.samples[mb[j]].stroke;
+    if (sa != sb) {
+      (sa < sb ? i : j) = sa < sb ? i + 1 : j + 1;
+      continue;
+    }
+    size_t ie = i, je = j;
+    while (ie < ma.size() && cs.samples[ma[ie]].stroke == sa) ++ie;
+    while (je < mb.size() && cs.samples[mb[je]].stroke == sa) ++je;
+    // Closest pair along the stroke (two pointers; the wrap-around pairs when closed).
+    int best_a = ma[i], best_b = mb[j];
+    double best = cs.arc_between(best_a, best_b);
+    for (size_t x = i, y = j; x < ie && y < je;) {
+      const double d = cs.arc_between(ma[x], mb[y]);
+      if (d < best) { best = d; best_a = ma[x]; best_b = mb[y]; }
+      (cs.samples[ma[x]].s < cs.samples[mb[y]].s ? x : y) += 1;
+    }
+    if (cs.closed[sa])
+      for (auto [x, y] : {std::pair{ma[i], mb[je - 1]}, std::pair{ma[ie - 1], mb[j]}})
+        if (cs.arc_between(x, y) < best) { best = cs.arc_between(x, y); best_a = x; best_b = y; }
+    const ContourSample& pa = cs.samples[best_a];
+    const ContourSample& pb = cs.samples[best_b];
+    const double chord = (pa.point - pb.point).norm();
+    out.excess = std::min(out.excess, best - chord);
+    const double lo = std::min(pa.s, pb.s), hi = std::max(pa.s, pb.s);
+    out.segments.push_back({sa, lo, hi, cs.closed[sa] && best < hi - lo - 1e-9, best_a, best_b, best});
+    out.chained = true;
+    i = ie;
+    j = je;
+  }
+  if (out.chained) return out;
+  thread_local std::vector<int> ca, cb;
+  ca.clear();
+  cb.clear();
+  for (int k : ma) ca.push_back(cs.samples[k].chain);
+  for (int k : mb) cb.push_back(cs.samples[k].chain);
+  std::sort(ca.begin(), ca.end());
+  std::sort(cb.begin(), cb.end());
+  for (size_t x = 0, y = 0; x < ca.size() && y < cb.size() && !out.chained;) {
+    if (ca[x] == cb[y]) out.chained = true;
+    else (ca[x] < cb[y] ? x : y) += 1;
+  }
+  return out;
+}
+
+namespace {
+
+/// The end-joints lie on opposite sides of the stroke at the segment's ends.
+bool opposite_sides(const ContourSamples& cs, const Candidate& a, const Candidate& b,
+                    const BoneContour::Segment& g) {
+  auto side = [&](const Candidate& j, int sample) {
+    const ContourSample& p = cs.samples[sample];
+    return (j.position - p.point).dot(p.normal) >= 0;
+  };
+  return side(a, g.end_a) != side(b, g.end_b);
+}
+
+}  // namespace
+
+bool orientation_violated(const CostContext& c, const Candidate& a, const Candidate& b,
+                          const BoneContour& contour) {
+  const ContourSamples& cs = *c.samples;
+  const double min_arc = c.options.orientation_min_arc * cs.epsilon;
+  for (const BoneContour::Segment& g : contour.segments)
+    if (g.arc >= min_arc && opposite_sides(cs, a, b, g)) return true;
+  return orientation_violated(a, b) &&
+         cs.samples[a.sample].stroke != cs.samples[b.sample].stroke;
+}
+
+bool crosses_own_contour(const CostContext& c, const Candidate& a, const Candidate& b,
+                         const BoneContour& contour) {
+  const double min_arc = c.options.orientation_min_arc * c.samples->epsilon;
+  for (const BoneContour::Segment& g : contour.segments)
+    if (g.arc < min_arc && opposite_sides(*c.samples, a, b, g)) return true;
+  return false;
+}
+
 BoneTerms bone_terms(const CostContext& c, const Candidate& a, const Candidate& b, double length) {
   BoneTerms t;
-  if (orientation_violated(a, b)) {
+  BoneContour bc;
+  if (c.options.matched_contours) bc = bone_contour(*c.samples, a, b);
+  if (c.options.matched_contours ? orientation_violated(c, a, b, bc)
+                                 : orientation_violated(a, b)) {
     t.total = std::numeric_limits<double>::infinity();
     return t;
   }
@@ -64,7 +164,15 @@ BoneTerms bone_terms(const CostContext& c, const Candidate& a, const Candidate& 
 
   const bool shared = a.contour >= 0 && a.contour == b.contour;
   t.conformity = 1.0;
-  if (shared) {
+  bool chained = shared || (a.chain >= 0 && a.chain == b.chain);
+  if (c.options.matched_contours) {
+    chained = bc.chained;
+    // Only across a bridge or a touch: the contour is taken as straight (C_cf = 0).
+    if (std::isfinite(bc.excess))
+      t.conformity = 1.0 - std::exp(-bc.excess * bc.excess / (2 * sigma * sigma));
+    else if (chained)
+      t.conformity = 0.0;
+  } else if (shared) {
     const ContourSample& sa = c.samples->samples[a.sample];
     const ContourSample& sb = c.samples->samples[b.sample];
     if (sa.stroke == sb.stroke) {
@@ -76,12 +184,23 @@ BoneTerms bone_terms(const CostContext& c, const Candidate& a, const Candidate& 
       t.conformity = 0.0;
     }
   }
-  const bool chained = shared || (a.chain >= 0 && a.chain == b.chain);
-  if (chained && !shared) t.conformity = 0.0;  // joined at a touch: straight, like a bridge
+  if (!c.options.matched_contours && chained && !shared)
+    t.conformity = 0.0;  // joined at a touch: straight, like a bridge
   t.consistency = chained ? 0.0 : 1.0;
+  if (t.consistency == 0.0 && c.options.matched_contours && crosses_own_contour(c, a, b, bc))
+    t.consistency = 1.0;
   if (t.consistency == 0.0 && drawn > 1e-12) {
     const Vec2 d = (b.position - a.position) / drawn;
-    if (!c.strokes->ray_hits(a.position, d, drawn).empty()) t.consistency = 1.0;
+    const bool any = !c.options.matched_contours || c.options.cross_any_stroke;
+    for (const geometry::PolylineHit& h : c.strokes->ray_hits(a.position, d, drawn)) {
+      bool own = any;
+      for (const BoneContour::Segment& g : bc.segments)
+        own = own || (h.polyline == g.stroke && (h.s >= g.lo && h.s <= g.hi) != g.wraps);
+      if (own) {
+        t.consistency = 1.0;
+        break;
+      }
+    }
   }
   const double wc = c.options.consistency_weight;
   const double contour = 1.0 - (1.0 - t.conformity) * (1.0 - wc * t.consistency);

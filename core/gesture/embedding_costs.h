@@ -19,6 +19,20 @@ struct CostOptions {
   double terminal_fraction = 0.15; ///< terminals need 15% of their circle matched (5.5.2)
   double sigma_fraction = 0.04;    ///< sigma = 4% of the bbox diagonal (5.5.3 conformity, lengths)
   double consistency_weight = 0.9; ///< W_c, eq. 5.3
+  /// true: a bone's contours (5.5.3 "Bone Contours") come from the matched samples of its
+  /// end-joints (Candidate::aligned plus the originating sample): C_c is 0 when some pair of
+  /// matched samples, one per end-joint, lies on one chain, and C_cf is the lowest over the
+  /// trimmed same-stroke segments (the pair closest along the stroke). false: the
+  /// originating samples alone decide both.
+  bool matched_contours = false;
+  /// With matched_contours, C_c's crossing test: false, the bone's 2D segment against its
+  /// own contour segments (thesis 5.5.3: "intersects any of its associated contour
+  /// segments"); true, against every stroke (a bone passing under an occluding outline
+  /// or across the outline where a limb meets the torso pays too).
+  bool cross_any_stroke = false;
+  /// With matched_contours: trimmed segments shorter than this many epsilon are too short
+  /// to orient a bone (orientation_violated). Ours.
+  double orientation_min_arc = 2.0;
   /// true: E(i, j) = [1 - (1 - C_cf)(1 - W_c C_c)] + C_l, the length preference added to the
   /// contour terms; false: eq. 5.3's product, where a bone whose end-joints share no
   /// contour costs 1 whatever its drawn length. Ours: on drawings whose contours break at
@@ -72,18 +86,58 @@ double circle_alignment(const CostContext& c, const Vec2& centre, double r, bool
                         std::vector<int>* aligned = nullptr);
 
 /// True when the bone's end-joints lie on opposite sides of a contour they share (5.5.3
-/// "Consistency": prohibited).
+/// "Consistency": prohibited), judged at their originating samples (the rule without
+/// CostOptions::matched_contours).
 bool orientation_violated(const Candidate& a, const Candidate& b);
 
 /// E(i, j) of eq. 5.3 for a bone of drawn length `length` (bone length * camera scale):
-/// 1 - (1 - C_l)(1 - C_cf)(1 - W_c C_c). +infinity when orientation_violated.
+/// 1 - (1 - C_l)(1 - C_cf)(1 - W_c C_c). +infinity when the orientation constraint fails
+/// (orientation_violated; with matched_contours its matched-sample form).
 ///  - C_l (eq. 5.2): 1 - exp(-(l' - l)^2 / 2 s^2), s = sigma when foreshortened (l' < l),
 ///    sigma / 3 when stretched.
 ///  - C_cf: conformity of the contour between the originating samples when they lie on one
 ///    stroke, 1 - exp(-(L_c - L)^2 / 2 sigma^2) (arc length vs chord); 0 across a bridge
 ///    (the bridge is straight); 1 without a shared contour.
-///  - C_c: 1 when the bone crosses a stroke or the two originating contours differ.
+///  - C_c: 1 when the bone crosses a stroke or its end-joints share no contour.
+/// With CostOptions::matched_contours "shared contour" and the conformity segment come from
+/// the matched samples (bone_contour); otherwise from the two originating samples.
 double bone_cost(const CostContext& c, const Candidate& a, const Candidate& b, double length);
+
+/// The contours a bone's end-joints share through their matched samples (5.5.3 "Bone
+/// Contours"; the matched set of a location is Candidate::aligned plus its originating
+/// sample). `chained`: some pair of matched samples, one per end-joint, lies on one chain.
+/// `excess`: over the strokes holding matched samples of both, the least arc - chord of the
+/// trimmed segment (the pair closest along the stroke); +infinity when no stroke is shared.
+struct BoneContour {
+  bool chained = false;
+  double excess = std::numeric_limits<double>::infinity();
+  /// The trimmed same-stroke segments: stroke, arc interval [lo, hi], and whether the
+  /// segment is the closed stroke's wrap-around part (outside [lo, hi]).
+  struct Segment {
+    int stroke = -1;
+    double lo = 0.0, hi = 0.0;
+    bool wraps = false;
+    int end_a = -1, end_b = -1;  ///< the trimming samples: a's and b's
+    double arc = 0.0;            ///< arc length between them
+  };
+  std::vector<Segment> segments;
+};
+BoneContour bone_contour(const ContourSamples& samples, const Candidate& a, const Candidate& b);
+
+/// The orientation constraint of 5.5.3 on the bone's own contour: true when, at the ends of
+/// one of the trimmed segments of `contour` (the samples closest along the stroke) at least
+/// CostOptions::orientation_min_arc * epsilon long, the two end-joints lie on opposite sides
+/// of the stroke; for end-joints originating on different strokes of one bridged contour,
+/// when their originating sides differ (bridges orient the sides, orientation_violated).
+/// Circles touching one short stretch of a stroke from opposite sides are a bone crossing
+/// an occluding outline (the neck under the chin), which C_c penalises instead
+/// (crosses_own_contour).
+bool orientation_violated(const CostContext& c, const Candidate& a, const Candidate& b,
+                          const BoneContour& contour);
+/// True when a trimmed segment of `contour` shorter than orientation_min_arc * epsilon has
+/// the end-joints on opposite sides.
+bool crosses_own_contour(const CostContext& c, const Candidate& a, const Candidate& b,
+                         const BoneContour& contour);
 
 /// The parts of bone_cost, for diagnostics: C_l, C_cf, C_c and their combination E(i, j).
 struct BoneTerms {

@@ -104,12 +104,125 @@ TEST(BoneCost, OrientationConstraintRejectsAFlippedBone) {
   EXPECT_LT(same_side, 0.05);  // straight contour, exact length, no crossing
   EXPECT_TRUE(std::isinf(bone_cost(f.c, at(i, 1), at(j, -1), length)));
   EXPECT_TRUE(std::isinf(bone_cost(f.c, at(i, -1), at(j, 1), length)));
+  // From the matched samples: the stretch between them is 100 long, it orients the bone.
+  CostContext matched = f.c;
+  matched.options.matched_contours = true;
+  EXPECT_LT(bone_cost(matched, at(i, 1), at(j, 1), length), 0.05);
+  EXPECT_TRUE(std::isinf(bone_cost(matched, at(i, 1), at(j, -1), length)));
+  EXPECT_TRUE(std::isinf(bone_cost(matched, at(i, -1), at(j, 1), length)));
   // A bone crossing a stroke pays the consistency penalty.
   Candidate far = at(j, 1);
   far.position.y() = 150;  // beyond the second stroke
   far.contour = -1;
   far.sample = -1;
   EXPECT_GT(bone_cost(f.c, at(i, 1), far, (far.position - at(i, 1).position).norm()), 0.85);
+}
+
+TEST(BoneCost, MatchedSamplesJoinTheTwoOutlinesOfOneLimb) {
+  // A limb drawn as two parallel outlines 100 apart; the elbow's circle (radius 50) is
+  // tangent to the upper outline, the wrist's to the lower one, 150 apart along the limb.
+  Drawing d;
+  d.strokes.push_back({Vec2(0, 0), Vec2(300, 0)});
+  d.closed.push_back(false);
+  d.strokes.push_back({Vec2(0, 100), Vec2(300, 100)});
+  d.closed.push_back(false);
+  Fixture f(d);
+  f.c.options.matched_contours = true;
+  const ContourSamples& s = f.samples;
+  auto inside = [&](int stroke, double x) {
+    int best = s.stroke_samples[stroke][0];
+    for (int k : s.stroke_samples[stroke])
+      if (std::abs(s.samples[k].point.x() - x) < std::abs(s.samples[best].point.x() - x)) best = k;
+    Candidate c;
+    c.sample = best;
+    c.side = s.samples[best].normal.y() * (stroke == 0 ? 1 : -1) > 0 ? 1 : -1;
+    c.contour = s.samples[best].contour;
+    c.chain = s.samples[best].chain;
+    c.radius = 50;
+    c.position = s.samples[best].point + c.side * 50.0 * s.samples[best].normal;
+    c.unary = circle_alignment(f.c, c.position, c.radius, false, &c.aligned);
+    return c;
+  };
+  const Candidate elbow = inside(0, 75), wrist = inside(1, 225);
+  ASSERT_NEAR(elbow.position.y(), 50.0, 1e-6);
+  ASSERT_NEAR(wrist.position.y(), 50.0, 1e-6);
+  EXPECT_NE(elbow.chain, wrist.chain);  // the originating samples share no contour
+  const double length = (elbow.position - wrist.position).norm();
+  // Both circles match samples on both outlines: one contour, straight (arc = chord).
+  const BoneContour bc = bone_contour(s, elbow, wrist);
+  EXPECT_TRUE(bc.chained);
+  EXPECT_NEAR(bc.excess, 0.0, 1e-9);
+  const BoneTerms matched = bone_terms(f.c, elbow, wrist, length);
+  EXPECT_EQ(matched.consistency, 0.0);
+  EXPECT_NEAR(matched.conformity, 0.0, 1e-9);
+  EXPECT_NEAR(matched.total, 0.0, 1e-9);
+  // From the originating samples alone the bone shares no contour: C_c = C_cf = 1, E = 1.
+  CostContext originating = f.c;
+  originating.options.matched_contours = false;
+  const BoneTerms alone = bone_terms(originating, elbow, wrist, length);
+  EXPECT_EQ(alone.consistency, 1.0);
+  EXPECT_NEAR(alone.total, 1.0, 1e-12);
+  // A wrist placed outside the limb, beyond the lower outline: the elbow and it lie on
+  // opposite sides of the stretch of that outline between their matched samples.
+  Candidate outside = wrist;
+  outside.position.y() = 150;
+  outside.side = -1;
+  outside.unary = circle_alignment(f.c, outside.position, outside.radius, false, &outside.aligned);
+  const BoneContour across = bone_contour(s, elbow, outside);
+  ASSERT_EQ(across.segments.size(), 1u);
+  EXPECT_GE(across.segments[0].arc, 2 * s.epsilon);
+  EXPECT_TRUE(orientation_violated(f.c, elbow, outside, across));
+  EXPECT_TRUE(std::isinf(bone_cost(f.c, elbow, outside, (outside.position - elbow.position).norm())));
+}
+
+TEST(BoneCost, MatchedOrientationAcceptsABoneUnderAnOccludingOutline) {
+  // A head outline (circle of radius 30) and a neck joint below it whose circle touches the
+  // chin from outside: the neck-head bone passes under the chin. Both originate at the
+  // chin sample, on opposite sides.
+  Drawing d;
+  Polyline2 head;
+  for (int k = 0; k < 120; ++k) {
+    const double t = 2 * M_PI * k / 120;
+    head.push_back(Vec2(150, 100) + 30 * Vec2(std::cos(t), std::sin(t)));
+  }
+  d.strokes.push_back(head);
+  d.closed.push_back(true);
+  d.strokes.push_back({Vec2(0, 300), Vec2(300, 300)});
+  d.closed.push_back(false);
+  Fixture f(d);
+  const ContourSamples& s = f.samples;
+  int chin = s.stroke_samples[0][0];
+  for (int k : s.stroke_samples[0])
+    if ((s.samples[k].point - Vec2(150, 130)).norm() < (s.samples[chin].point - Vec2(150, 130)).norm())
+      chin = k;
+  auto at = [&](const Vec2& centre, double r) {
+    Candidate c;
+    c.sample = chin;
+    c.side = (centre - s.samples[chin].point).dot(s.samples[chin].normal) >= 0 ? 1 : -1;
+    c.contour = s.samples[chin].contour;
+    c.chain = s.samples[chin].chain;
+    c.radius = r;
+    c.position = s.samples[chin].point + c.side * r * s.samples[chin].normal;
+    c.unary = circle_alignment(f.c, c.position, r, false, &c.aligned);
+    return c;
+  };
+  const Candidate neck = at(Vec2(150, 170), 40), skull = at(Vec2(150, 100), 30);
+  ASSERT_NE(neck.side, skull.side);
+  const double length = (neck.position - skull.position).norm();
+  // From the originating samples: opposite sides of one contour, prohibited.
+  EXPECT_TRUE(std::isinf(bone_cost(f.c, neck, skull, length)));
+  // From the matched samples: the shared stretch of the chin is shorter than 2 epsilon,
+  // so it does not orient the bone; the bone crosses its own contour and pays C_c = 1.
+  f.c.options.matched_contours = true;
+  const BoneContour bc = bone_contour(s, neck, skull);
+  ASSERT_FALSE(bc.segments.empty());
+  EXPECT_LT(bc.segments.front().arc, 2 * s.epsilon);
+  EXPECT_FALSE(orientation_violated(f.c, neck, skull, bc));
+  EXPECT_TRUE(crosses_own_contour(f.c, neck, skull, bc));
+  const BoneTerms t = bone_terms(f.c, neck, skull, length);
+  EXPECT_TRUE(std::isfinite(t.total));
+  EXPECT_EQ(t.consistency, 1.0);
+  EXPECT_NEAR(t.total, 1.0 - (1.0 - t.conformity) * 0.1, 1e-9);
 }
 
 /// The candidate 10 px along the normal of `sample`, on its side 1.
