@@ -19,8 +19,10 @@ struct SolutionSpaceOptions {
   /// at most this many. Ours (the cap).
   int max_radii = 3;
   /// Tangent locations kept per joint, best unary cost first, after consolidation: the
-  /// bound that keeps the dynamic program O(K^3) per bone. Ours.
-  int max_contour_candidates = 64;
+  /// bound that keeps the dynamic program O(K^3) per bone. Ours: with 64 the true locations
+  /// of joints whose circles match little (shoulders, hips, elbows, knees against the
+  /// torso) fall below the cap (docs/design/gesture.md).
+  int max_contour_candidates = 128;
   /// Grid locations per joint: the epsilon grid of 5.5.1, coarsened until at most this many.
   int max_grid_candidates = 40;
   /// Consolidation (5.5.1): of two tangent locations closer than this * epsilon on the same

@@ -16,12 +16,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double wrapped_difference(double a, double b) {
-  double d = std::abs(a - b);
-  if (d > M_PI) d = 2 * M_PI - d;
-  return d;
-}
-
 /// Bind-pose angle at node p between its parent g and its child i (3D, view-independent).
 double bind_angle(const GestureSkeleton& s, int g, int p, int i) {
   const Vec3 a = s.bind[s.node_joint[g]] - s.bind[s.node_joint[p]];
@@ -102,8 +96,10 @@ TreeMrf matching_mrf(const EmbeddingInput& input, const Deadline* deadline) {
     // Direction p -> g is the reverse of g -> p.
     const double to_parent = (*down)[p](ag, ap) + M_PI;
     const double to_child = (*down)[i](ap, a);
-    const double gamma = wrapped_difference(std::remainder(to_parent, 2 * M_PI),
-                                            std::remainder(to_child, 2 * M_PI));
+    // Both in [-pi, 2 pi]: their difference is within 3 pi of 0.
+    double gamma = std::abs(to_parent - to_child);
+    if (gamma > 2 * M_PI) gamma -= 2 * M_PI;
+    if (gamma > M_PI) gamma = 2 * M_PI - gamma;
     const bool shared = shares_contour((*cands)[parent[p]].list[ag], (*cands)[p].list[ap],
                                        (*cands)[i].list[a]);
     return angle_cost(gamma, (*bind)[i], shared, options);
