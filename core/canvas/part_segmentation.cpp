@@ -123,10 +123,12 @@ class Labeler {
   std::map<std::pair<int, int>, std::vector<std::pair<double, double>>> taboo;
   int t_snaps = 0;
   int rejections = 0;
+  int rotated = 0;  ///< rays rotated off a crossing this pass
 
   void reset() {
     for (auto& st : strokes_) std::fill(st.bone.begin(), st.bone.end(), -1);
     t_snaps = 0;
+    rotated = 0;
     hit_sum_.assign(s_.bone_count(), 0.0);
     hit_count_.assign(s_.bone_count(), 0);
   }
@@ -139,9 +141,11 @@ class Labeler {
     const double f0 = double(m.k) / m.count, f1 = double(m.k + 1) / m.count;
     const Vec2 o0 = head + f0 * (tail - head), o1 = head + f1 * (tail - head);
     const bool tip = rays.terminal_tail && m.k + 1 == m.count;
-    const std::optional<Hit> h0 = cast(o0, ray_direction(d, rays, f0, sigma), m.bone);
+    const std::optional<Hit> h0 =
+        cast_uncrossed(m.bone, rays, f0, sigma, o0, ray_direction(d, rays, f0, sigma));
     const std::optional<Hit> h1 =
-        cast(o1, tip ? d : ray_direction(d, rays, f1, sigma), m.bone);
+        tip ? cast(o1, d, m.bone)
+            : cast_uncrossed(m.bone, rays, f1, sigma, o1, ray_direction(d, rays, f1, sigma));
     const double mini_len = std::max((o1 - o0).norm(), o_.min_mini_bone * diagonal_);
     for (const std::optional<Hit>* h : {&h0, &h1})
       if (h->has_value()) hit_sum_[m.bone] += (*h)->t, ++hit_count_[m.bone];
@@ -235,6 +239,55 @@ class Labeler {
       return Hit{h.polyline, k, h.s, h.t, h.point};
     }
     return std::nullopt;
+  }
+
+  /// True when the ray piece from o along unit dir up to distance t crosses another bone's
+  /// 2D segment or the given segment [q0, q1], past the ray's origin.
+  bool crosses(const Vec2& o, const Vec2& dir, double t, int bone, const Vec2& q0,
+               const Vec2& q1) const {
+    const double eps = 1e-6 * diagonal_;
+    auto hits = [&](const Vec2& a, const Vec2& b) {
+      const Vec2 e = b - a;
+      const double den = cross2(dir, e);
+      if (std::abs(den) < 1e-12) return false;
+      const double ray_t = cross2(a - o, e) / den, u = cross2(a - o, dir) / den;
+      return ray_t > eps && ray_t <= t && u >= 0.0 && u <= 1.0;
+    };
+    for (int b = 0; b < s_.bone_count(); ++b)
+      if (b != bone && hits(s_.head(b).head<2>(), s_.tail(b).head<2>())) return true;
+    return (q1 - q0).norm() > eps && hits(q0, q1);
+  }
+
+  /// A ray cast from fraction f of the bone, rotated away from the bone's other joint in
+  /// steps of rotation_step_degrees while it crosses another bone or the bisector ray of
+  /// the bone's other joint on the same side before reaching its contour (thesis 4.3,
+  /// Fig. 4.7 e: crossing bisectors are rotated in opposite directions). Keeps the
+  /// unrotated ray when no rotation within max_rotation_degrees uncrosses it.
+  std::optional<Hit> cast_uncrossed(int bone, const BoneRays& rays, double f, int sigma,
+                                    const Vec2& o, const Vec2& dir) {
+    const std::optional<Hit> first = cast(o, dir, bone);
+    const Vec2 d = bone_direction_2d(s_, bone);
+    const bool head_end = f <= 0.5;
+    // The other joint's bisector ray out to ray_reach, past its own hit: a ray that skipped
+    // the contours of nearer bones must not reach across it either.
+    const Vec2 q0 = head_end ? s_.tail(bone).head<2>() : s_.head(bone).head<2>();
+    const bool tip = head_end && rays.terminal_tail;
+    const Vec2 qdir = tip ? d : ray_direction(d, rays, head_end ? 1.0 : 0.0, sigma);
+    const double reach = o_.ray_reach * diagonal_;
+    const Vec2 q1 = q0 + reach * qdir.normalized();
+    const Vec2 u = dir.normalized();
+    if (!crosses(o, u, first ? first->t : reach, bone, q0, q1)) return first;
+    const double step = o_.rotation_step_degrees * kPi / 180.0;
+    const int steps = static_cast<int>(o_.max_rotation_degrees / o_.rotation_step_degrees + 1e-9);
+    for (int k = 1; k <= steps; ++k) {
+      const Vec2 r = rotate(u, (head_end ? -sigma : sigma) * k * step);
+      const std::optional<Hit> h = cast(o, r, bone);
+      if (!crosses(o, r, h ? h->t : reach, bone, q0, q1)) {
+        ++rotated;
+        return h;
+      }
+    }
+    return first;
   }
 
   /// Maps the unmapped samples from k0 to k1 (the shorter way round a closed stroke).
@@ -574,6 +627,7 @@ PartSegmentation segment_parts(const Drawing& drawing, const Skeleton& skeleton,
   }
   out.t_snaps = labeler.t_snaps;
   out.gestalt_rejections = labeler.rejections;
+  out.rotated_rays = labeler.rotated;
 
   const double reach = options.ray_reach * diagonal;
   for (std::size_t i = 0; i < out.strokes.size(); ++i) {

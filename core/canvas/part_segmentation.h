@@ -40,6 +40,10 @@ struct SegmentationOptions {
   /// A disassociated hit forbids its bone +- this fraction of the bbox diagonal of contour
   /// around it (the taboo list's "segment"). Ours.
   double taboo_fraction = 0.03;
+  /// A ray crossing another bone or its bone's other joint ray before its contour turns in
+  /// steps of this many degrees (thesis 4.3 "rotation of crossing rays"). Ours.
+  double rotation_step_degrees = 5.0;
+  double max_rotation_degrees = 60.0;  ///< ... at most this far. Ours.
   int max_restarts = 100;            ///< taboo-list restarts before giving up on consistency. Ours.
 };
 
@@ -65,6 +69,7 @@ struct PartSegmentation {
   int mini_bones = 0;
   int restarts = 0;                  ///< taboo restarts taken (thesis Fig. 4.9 b–e)
   int t_snaps = 0;                   ///< scenario C snaps to a T-junction
+  int rotated_rays = 0;              ///< rays rotated off a crossing (Fig. 4.7 e), last pass
   int gestalt_rejections = 0;        ///< scenario D/E assignments found discontinuous
   int filled_samples = 0;            ///< unmapped samples split between neighbours
   int slid_boundaries = 0;           ///< boundaries moved to a curvature extremum
@@ -72,8 +77,9 @@ struct PartSegmentation {
 };
 
 /// Near-to-far mini-bone traversal with joint bisector rays (internal ones rotated over the
-/// end thirds of each bone), each ray taking the first contour not mapped to a shallower
-/// bone; scenario A–E consistency (T-junction snapping, 18-degree Gestalt test) with a
+/// end thirds of each bone; a ray crossing another bone or its bone's other joint ray
+/// before its contour rotated away from that joint), each ray taking the first contour not
+/// mapped to a shallower bone; scenario A–E consistency (T-junction snapping, 18-degree Gestalt test) with a
 /// taboo list and restart; unmapped runs split between their mapped neighbours; boundaries
 /// slid to curvature extrema. Deterministic. Cost O(restarts * mini-bones * ray cost +
 /// samples) with a segment index.

@@ -92,6 +92,49 @@ TEST(PartSegmentation, TerminalBoneKeepsItsTipAcrossAChainBreak) {
   EXPECT_EQ(bone_near(seg, scene.drawing, 1, {140, 60}), head);
 }
 
+/// Trousers: one closed outline, legs x 50..88 and 112..150 below a crotch at (100, 75).
+/// Bones: 0 right hip pelvis -> (130, 60), 1 right thigh down to (130, 200), nearest the
+/// viewer; 2 left hip pelvis -> (70, 60), 3 left thigh down to (70, 200), deepest.
+testing::Scene trousers() {
+  testing::Scene s;
+  testing::add(s.drawing,
+               {{50, 40}, {150, 40}, {150, 210}, {112, 210}, {112, 85}, {100, 75}, {88, 85},
+                {88, 210}, {50, 210}},
+               true);
+  s.joints = {testing::joint("pelvis", "", 100, 50, 50), testing::joint("hip_r", "pelvis", 130, 60, 40),
+              testing::joint("knee_r", "hip_r", 130, 200, 30), testing::joint("hip_l", "pelvis", 70, 60, 60),
+              testing::joint("knee_l", "hip_l", 70, 200, 70)};
+  return s;
+}
+
+TEST(PartSegmentation, CrossingRaysAreRotatedOffTheOtherLeg) {
+  // The right hip's rays near its hip joint skip the right leg's inner outline (the nearer
+  // right thigh's) and, unrotated, reach the left leg's inner outline across the pelvis
+  // bisector. Rotated off that crossing, they leave it to the left leg.
+  const testing::Scene scene = trousers();
+  const Skeleton s = make_skeleton(scene.joints);
+  const int hip_r = 0, thigh_r = 1, hip_l = 2, thigh_l = 3;
+  SegmentationOptions unrotated;
+  unrotated.max_rotation_degrees = 0;
+  const PartSegmentation before = segment_parts(scene.drawing, s, unrotated);
+  EXPECT_EQ(before.rotated_rays, 0);
+  EXPECT_EQ(bone_near(before, scene.drawing, 0, {88, 95}), hip_r);
+  const PartSegmentation seg = segment_parts(scene.drawing, s);
+  EXPECT_GT(seg.rotated_rays, 0);
+  // Left leg's inner outline, bottom to the crotch, and its outer side: the left thigh's.
+  for (double y : {88.0, 95.0, 100.0, 150.0, 200.0})
+    EXPECT_EQ(bone_near(seg, scene.drawing, 0, {88, y}), thigh_l) << y;
+  EXPECT_EQ(bone_near(seg, scene.drawing, 0, {50, 120}), thigh_l);
+  // The right leg's outlines are the right thigh's; each half of the crotch is its hip's.
+  for (double y : {100.0, 150.0, 200.0}) {
+    EXPECT_EQ(bone_near(seg, scene.drawing, 0, {112, y}), thigh_r) << y;
+    EXPECT_EQ(bone_near(seg, scene.drawing, 0, {150, y}), thigh_r) << y;
+  }
+  EXPECT_EQ(bone_near(seg, scene.drawing, 0, {94, 80}), hip_l);
+  EXPECT_EQ(bone_near(seg, scene.drawing, 0, {120, 40}), hip_r);
+  EXPECT_EQ(bone_near(seg, scene.drawing, 0, {80, 40}), hip_l);
+}
+
 TEST(PartSegmentation, StrokeFarFromEveryBoneIsNamed) {
   testing::Scene scene = testing::straight_arm();
   testing::add(scene.drawing, {{40, 400}, {200, 400}}, false);
