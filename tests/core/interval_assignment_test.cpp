@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "core/errors.h"
@@ -94,12 +95,23 @@ TEST(IntervalAssignment, ConflictKeepsTheSmallestMismatch) {
   EXPECT_NEAR(a.cost, 1000.0 + 2.0 + 1.0 / 4.0, 1e-9);
 }
 
-/// Smallest interval_cost() over counts in [max(min, 1), max(min, 1) + reach] per span.
-double brute_force_cost(const std::vector<int>& minimum, const std::vector<SumConstraint>& c, int reach) {
+/// Side 0 minus side 1 of constraint `k` under `count`.
+long long mismatch(const SumConstraint& k, const std::vector<int>& count) {
+  long long d = 0;
+  for (int s : k.sides[0]) d += count[static_cast<size_t>(s)];
+  for (int s : k.sides[1]) d -= count[static_cast<size_t>(s)];
+  return d;
+}
+
+/// Smallest interval_cost() over counts in [max(min, 1), max(min, 1) + reach] per span, among
+/// those `admissible` accepts (every count when it is empty).
+double brute_force_cost(const std::vector<int>& minimum, const std::vector<SumConstraint>& c, int reach,
+                        const std::function<bool(const std::vector<int>&)>& admissible = {}) {
   const size_t n = minimum.size();
   std::vector<int> count(n);
   for (size_t s = 0; s < n; ++s) count[s] = std::max(minimum[s], 1);
-  double best = interval_cost(minimum, c, count);
+  auto cost = [&] { return !admissible || admissible(count) ? interval_cost(minimum, c, count) : INFINITY; };
+  double best = cost();
   for (;;) {
     size_t s = 0;
     while (s < n && count[s] == std::max(minimum[s], 1) + reach) {
@@ -108,8 +120,33 @@ double brute_force_cost(const std::vector<int>& minimum, const std::vector<SumCo
     }
     if (s == n) return best;
     ++count[s];
-    best = std::min(best, interval_cost(minimum, c, count));
+    best = std::min(best, cost());
   }
+}
+
+/// brute_force_cost() among the counts whose constraints all differ by even amounts.
+double brute_force_even_cost(const std::vector<int>& minimum, const std::vector<SumConstraint>& c, int reach) {
+  return brute_force_cost(minimum, c, reach, [&](const std::vector<int>& count) {
+    return std::all_of(c.begin(), c.end(), [&](const SumConstraint& k) { return mismatch(k, count) % 2 == 0; });
+  });
+}
+
+/// A random system of 4 spans (minimums 1-6) and 3 constraints (sides of 1-3 spans, repeats
+/// allowed).
+struct SmallSystem {
+  std::vector<int> minimum;
+  std::vector<SumConstraint> constraints;
+};
+SmallSystem random_small_system(std::mt19937& rng) {
+  std::uniform_int_distribution<int> min_dist(1, 6), span(0, 3), side_size(1, 3);
+  SmallSystem sys{std::vector<int>(4), std::vector<SumConstraint>(3)};
+  for (int& m : sys.minimum) m = min_dist(rng);
+  for (SumConstraint& k : sys.constraints)
+    for (auto& side : k.sides) {
+      const int size = side_size(rng);
+      for (int i = 0; i < size; ++i) side.push_back(span(rng));
+    }
+  return sys;
 }
 
 TEST(IntervalAssignment, CountsAreOptimalOnRandomSmallSystems) {
@@ -117,17 +154,9 @@ TEST(IntervalAssignment, CountsAreOptimalOnRandomSmallSystems) {
   // answer checked against enumeration of every count up to minimum + 24 (the optimum found
   // lies inside that box, so the enumeration's minimum is the true one).
   std::mt19937 rng(20261218);
-  std::uniform_int_distribution<int> min_dist(1, 6), span(0, 3), side_size(1, 3);
   int greedy_worse = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    std::vector<int> minimum(4);
-    for (int& m : minimum) m = min_dist(rng);
-    std::vector<SumConstraint> c(3);
-    for (SumConstraint& k : c)
-      for (auto& side : k.sides) {
-        const int size = side_size(rng);
-        for (int i = 0; i < size; ++i) side.push_back(span(rng));
-      }
+    const auto [minimum, c] = random_small_system(rng);
     const std::vector<double> length(minimum.begin(), minimum.end());
     const IntervalAssignment a = assign_intervals(minimum, length, c, {}, Deadline::never());
     constexpr int kReach = 24;
@@ -140,34 +169,6 @@ TEST(IntervalAssignment, CountsAreOptimalOnRandomSmallSystems) {
     if (g.cost > best + 1e-6) ++greedy_worse;
   }
   EXPECT_GT(greedy_worse, 0);  // the instances include ones the greedy gets wrong
-}
-
-/// Smallest interval_cost() over the same box as brute_force_cost(), among the counts whose
-/// constraints all differ by even amounts.
-double brute_force_even_cost(const std::vector<int>& minimum, const std::vector<SumConstraint>& c, int reach) {
-  const size_t n = minimum.size();
-  std::vector<int> count(n);
-  for (size_t s = 0; s < n; ++s) count[s] = std::max(minimum[s], 1);
-  auto even = [&] {
-    for (const SumConstraint& k : c) {
-      long long d = 0;
-      for (int s : k.sides[0]) d += count[static_cast<size_t>(s)];
-      for (int s : k.sides[1]) d -= count[static_cast<size_t>(s)];
-      if (d % 2 != 0) return false;
-    }
-    return true;
-  };
-  double best = even() ? interval_cost(minimum, c, count) : INFINITY;
-  for (;;) {
-    size_t s = 0;
-    while (s < n && count[s] == std::max(minimum[s], 1) + reach) {
-      count[s] = std::max(minimum[s], 1);
-      ++s;
-    }
-    if (s == n) return best;
-    ++count[s];
-    if (even()) best = std::min(best, interval_cost(minimum, c, count));
-  }
 }
 
 TEST(IntervalAssignment, EvenMismatchMakesAnOddConflictEven) {
@@ -189,19 +190,11 @@ TEST(IntervalAssignment, EvenMismatchCountsAreOptimalOnRandomSmallSystems) {
   // As CountsAreOptimalOnRandomSmallSystems, against enumeration restricted to even
   // mismatches; some instances have an odd mismatch at the unrestricted optimum.
   std::mt19937 rng(20261219);
-  std::uniform_int_distribution<int> min_dist(1, 6), span(0, 3), side_size(1, 3);
   IntervalOptions even;
   even.even_mismatch = true;
   int odd_at_optimum = 0;
   for (int trial = 0; trial < 30; ++trial) {
-    std::vector<int> minimum(4);
-    for (int& m : minimum) m = min_dist(rng);
-    std::vector<SumConstraint> c(3);
-    for (SumConstraint& k : c)
-      for (auto& side : k.sides) {
-        const int size = side_size(rng);
-        for (int i = 0; i < size; ++i) side.push_back(span(rng));
-      }
+    const auto [minimum, c] = random_small_system(rng);
     const std::vector<double> length(minimum.begin(), minimum.end());
     constexpr int kReach = 16;
     const IntervalAssignment a = assign_intervals(minimum, length, c, even, Deadline::never());
@@ -211,12 +204,7 @@ TEST(IntervalAssignment, EvenMismatchCountsAreOptimalOnRandomSmallSystems) {
     for (size_t s = 0; s < 4; ++s) inside = inside && a.count[s] <= std::max(minimum[s], 1) + kReach;
     EXPECT_LE(a.cost, best + 1e-6) << "trial " << trial;
     if (inside) EXPECT_NEAR(a.cost, best, 1e-6) << "trial " << trial;
-    for (const SumConstraint& k : c) {
-      long long d = 0;
-      for (int s : k.sides[0]) d += a.count[static_cast<size_t>(s)];
-      for (int s : k.sides[1]) d -= a.count[static_cast<size_t>(s)];
-      EXPECT_EQ(d % 2, 0) << "trial " << trial;
-    }
+    for (const SumConstraint& k : c) EXPECT_EQ(mismatch(k, a.count) % 2, 0) << "trial " << trial;
     const IntervalAssignment free = assign_intervals(minimum, length, c, {}, Deadline::never());
     if (free.cost + 1e-6 < a.cost) ++odd_at_optimum;
   }

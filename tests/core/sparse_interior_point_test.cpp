@@ -65,22 +65,28 @@ TEST(SparseInteriorPoint, RandomBoxQpsMatchProjectedDiagonalSolution) {
   }
 }
 
-TEST(SparseInteriorPoint, AgreesWithIpoptOnRandomChains) {
-  // A chain of coupled squared differences (banded Hessian) pulled toward random targets,
-  // a few equalities, and a narrow two-sided range on every neighbour difference.
-  std::mt19937 rng(5);
+/// A chain of 300 coupled squared differences (banded Hessian) pulled toward random targets,
+/// with a narrow two-sided range on every neighbour difference and, if `with_equalities`, an
+/// equality every 60 variables.
+QuadraticProgram random_chain(std::mt19937& rng, bool with_equalities) {
   std::uniform_real_distribution<double> u(-1, 1);
-  for (int trial = 0; trial < 3; ++trial) {
-    const int n = 300;
-    QpBuilder b(n);
-    for (int i = 0; i < n; ++i) b.add_squared({{i, 1.0}}, 10 * u(rng), 0.05);
-    for (int i = 0; i + 2 < n; ++i) b.add_squared({{i, 1.0}, {i + 1, -2.0}, {i + 2, 1.0}}, 0.0, 3.0);
+  const int n = 300;
+  QpBuilder b(n);
+  for (int i = 0; i < n; ++i) b.add_squared({{i, 1.0}}, 10 * u(rng), 0.05);
+  for (int i = 0; i + 2 < n; ++i) b.add_squared({{i, 1.0}, {i + 1, -2.0}, {i + 2, 1.0}}, 0.0, 3.0);
+  if (with_equalities)
     for (int i = 0; i < n; i += 60) b.add_equality({{i, 1.0}, {i + 1, 0.5}}, u(rng));
-    for (int i = 0; i + 1 < n; ++i) {
-      const double mid = 0.3 * u(rng), half = 0.05 + 0.2 * std::abs(u(rng));
-      b.add_inequality({{i, 1.0}, {i + 1, -1.0}}, mid - half, mid + half);
-    }
-    const QuadraticProgram qp = b.build();
+  for (int i = 0; i + 1 < n; ++i) {
+    const double mid = 0.3 * u(rng), half = 0.05 + 0.2 * std::abs(u(rng));
+    b.add_inequality({{i, 1.0}, {i + 1, -1.0}}, mid - half, mid + half);
+  }
+  return b.build();
+}
+
+TEST(SparseInteriorPoint, AgreesWithIpoptOnRandomChains) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 3; ++trial) {
+    const QuadraticProgram qp = random_chain(rng, true);
     const QpSolution mine = solve_qp_sparse_interior_point(qp);
     QpOptions tight;
     tight.tolerance = 1e-10;
@@ -92,21 +98,12 @@ TEST(SparseInteriorPoint, AgreesWithIpoptOnRandomChains) {
 }
 
 TEST(SparseInteriorPoint, GapToleranceStopsEarlierWithinItsBound) {
-  // The chain programs above, stopped once the duality gap is below 1e-4 of the objective:
-  // fewer iterations, an objective within that bound of the tight answer, and no range
-  // violated (the iterates are interior).
+  // Chain programs without equalities, stopped once the duality gap is below 1e-4 of the
+  // objective: fewer iterations, an objective within that bound of the tight answer, and no
+  // range violated (the iterates are interior).
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 3; ++trial) {
-    const int n = 300;
-    QpBuilder b(n);
-    for (int i = 0; i < n; ++i) b.add_squared({{i, 1.0}}, 10 * u(rng), 0.05);
-    for (int i = 0; i + 2 < n; ++i) b.add_squared({{i, 1.0}, {i + 1, -2.0}, {i + 2, 1.0}}, 0.0, 3.0);
-    for (int i = 0; i + 1 < n; ++i) {
-      const double mid = 0.3 * u(rng), half = 0.05 + 0.2 * std::abs(u(rng));
-      b.add_inequality({{i, 1.0}, {i + 1, -1.0}}, mid - half, mid + half);
-    }
-    const QuadraticProgram qp = b.build();
+    const QuadraticProgram qp = random_chain(rng, false);
     const QpSolution tight = solve_qp_sparse_interior_point(qp);
     SparseInteriorPointOptions loose;
     loose.gap_tolerance = 1e-4;
