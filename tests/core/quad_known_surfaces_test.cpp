@@ -50,6 +50,9 @@ struct Expect {
   std::vector<std::array<UV, 2>> pairs;
   double bound = 0;       ///< max distance of any mesh vertex from the surface (< 0: not here)
   double pair_tol = 0.08; ///< how close a segment midpoint must be to the named point (uv)
+  /// The same design turned by a symmetry of the shape, for shapes where both cost the same
+  /// and rounding decides (empty: `pairs` only).
+  std::vector<std::array<UV, 2>> symmetric_pairs = {};
 };
 
 Polyline3 boundary_of(const Shape& s) {
@@ -100,23 +103,29 @@ CycleLayout check(const Shape& s, const Expect& e) {
   if (e.patches >= 0) EXPECT_EQ(static_cast<int>(l.patches.size()), e.patches);
   if (e.irregular >= 0) EXPECT_EQ(l.irregular_vertices, e.irregular);
   if (!e.pairs.empty()) {
-    // Name every segment by the expected midpoint it is closest to (in uv).
     const double len = l.boundary.length();
-    std::vector<UV> names;
-    for (const auto& pr : e.pairs) names.insert(names.end(), pr.begin(), pr.end());
-    std::vector<int> seg_name(static_cast<size_t>(l.segments()), -1);
-    for (int k = 0; k < l.segments(); ++k) {
-      const UV m = uv_of(l.boundary.at(0.5 * (l.segmentation.start(k) + l.segmentation.end(k, len))), s);
-      for (size_t n = 0; n < names.size(); ++n)
-        if (std::hypot(m[0] - names[n][0], m[1] - names[n][1]) < e.pair_tol) seg_name[k] = static_cast<int>(n);
-    }
-    std::set<std::pair<int, int>> got, want;
-    for (const auto& [i, j] : l.pairs) {
-      const int a = seg_name[i], b = seg_name[j];
-      got.insert({std::min(a, b), std::max(a, b)});
-    }
-    for (size_t n = 0; n < names.size(); n += 2) want.insert({static_cast<int>(n), static_cast<int>(n + 1)});
-    EXPECT_EQ(got, want) << "pairs differ from the designer's";
+    // Whether the layout's pairs are `pairs`, every segment named by the expected midpoint it
+    // is closest to (in uv).
+    auto pairs_are = [&](const std::vector<std::array<UV, 2>>& pairs) {
+      std::vector<UV> names;
+      for (const auto& pr : pairs) names.insert(names.end(), pr.begin(), pr.end());
+      std::vector<int> seg_name(static_cast<size_t>(l.segments()), -1);
+      for (int k = 0; k < l.segments(); ++k) {
+        const UV m = uv_of(l.boundary.at(0.5 * (l.segmentation.start(k) + l.segmentation.end(k, len))), s);
+        for (size_t n = 0; n < names.size(); ++n)
+          if (std::hypot(m[0] - names[n][0], m[1] - names[n][1]) < e.pair_tol) seg_name[k] = static_cast<int>(n);
+      }
+      std::set<std::pair<int, int>> got, want;
+      for (const auto& [i, j] : l.pairs) {
+        const int a = seg_name[i], b = seg_name[j];
+        got.insert({std::min(a, b), std::max(a, b)});
+      }
+      for (size_t n = 0; n < names.size(); n += 2) want.insert({static_cast<int>(n), static_cast<int>(n + 1)});
+      return got == want;
+    };
+    const bool designed = pairs_are(e.pairs);
+    const bool turned = !e.symmetric_pairs.empty() && pairs_are(e.symmetric_pairs);
+    EXPECT_TRUE(designed || turned) << "pairs differ from the designer's";
   }
 
   // Dense mesh: ~40 quads across the shape's diameter.
@@ -236,11 +245,14 @@ TEST(QuadKnownSurfaces, OctagonIsABandBetweenTwoCaps) {
   // pair across that end (a cap), E-W and N-S pair straight across; the caps and the band
   // between are three patches without an interior vertex (four crossing chords would make
   // six patches round three). Sides k = 0..7 face -45 + 45 k deg (SE, E, NE, N, NW, W, SW, S).
+  // Both surfaces look the same turned by 90 deg (the saddle mirrored), so caps at the E and W
+  // ends cost exactly what caps at N and S cost, and either is the design.
   const std::vector<UV> h = regular(8);
   auto side = [&](int k) { return UV{0.5 * (h[k][0] + h[(k + 1) % 8][0]), 0.5 * (h[k][1] + h[(k + 1) % 8][1])}; };
-  const std::vector<std::array<UV, 2>> pairs{{side(0), side(2)}, {side(1), side(5)}, {side(3), side(7)}, {side(4), side(6)}};
-  check({"saddle octagon", saddle, h, 0.01}, {8, 3, 0, pairs, 0.01});
-  check({"sphere octagon", sphere, h, 0.01}, {8, 3, 0, pairs, 0.04});
+  const std::vector<std::array<UV, 2>> east_west{{side(0), side(2)}, {side(1), side(5)}, {side(3), side(7)}, {side(4), side(6)}};
+  const std::vector<std::array<UV, 2>> north_south{{side(2), side(4)}, {side(1), side(5)}, {side(3), side(7)}, {side(6), side(0)}};
+  check({"saddle octagon", saddle, h, 0.01}, {8, 3, 0, east_west, 0.01, 0.08, north_south});
+  check({"sphere octagon", sphere, h, 0.01}, {8, 3, 0, east_west, 0.04, 0.08, north_south});
 }
 
 TEST(QuadKnownSurfaces, HexagonOnASphereIsThreePatchesAroundOneVertex) {
