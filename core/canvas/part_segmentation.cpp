@@ -12,6 +12,7 @@
 
 #include "core/deadline.h"
 #include "core/errors.h"
+#include "core/geometry/polyline2.h"
 #include "core/geometry/segment_index2.h"
 #include "core/sketch/curvature_extrema.h"
 #include "core/sketch/gestalt_continuity.h"
@@ -247,11 +248,8 @@ class Labeler {
                const Vec2& q1) const {
     const double eps = 1e-6 * diagonal_;
     auto hits = [&](const Vec2& a, const Vec2& b) {
-      const Vec2 e = b - a;
-      const double den = cross2(dir, e);
-      if (std::abs(den) < 1e-12) return false;
-      const double ray_t = cross2(a - o, e) / den, u = cross2(a - o, dir) / den;
-      return ray_t > eps && ray_t <= t && u >= 0.0 && u <= 1.0;
+      const std::optional<geometry::RayHit> h = geometry::ray_segment(o, dir, a, b);
+      return h && h->t > eps && h->t <= t;
     };
     for (int b = 0; b < s_.bone_count(); ++b)
       if (b != bone && hits(s_.head(b).head<2>(), s_.tail(b).head<2>())) return true;
