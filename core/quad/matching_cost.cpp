@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/geometry/ball_runs.h"
+
 namespace sketchlift::quad {
 namespace {
 
@@ -39,17 +41,6 @@ Vec3 best_fit_normal(const std::vector<const Polyline3*>& sets, const Vec3& refe
   return n;
 }
 
-double distance_to_polyline(const Vec3& p, const Polyline3& line) {
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k + 1 < line.size(); ++k) {
-    const Vec3 d = line[k + 1] - line[k];
-    const double len2 = d.squaredNorm();
-    const double t = len2 > 0 ? std::clamp((p - line[k]).dot(d) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (line[k] + t * d - p).squaredNorm());
-  }
-  return std::sqrt(best);
-}
-
 /// RMS closest-point distance from the affine image of `from` to `to`; `to` is walked
 /// backwards so that opposite sides of a cycle correspond end to end.
 double affine_residual(const Polyline3& from, const Polyline3& to) {
@@ -66,10 +57,12 @@ double affine_residual(const Polyline3& from, const Polyline3& to) {
   cod.setThreshold(1e-9);
   const Eigen::MatrixXd A = cod.solve(Q);
   const Eigen::MatrixXd T = P * A;
+  const geometry::BallRuns runs = geometry::ball_runs(to);
+  int hint = static_cast<int>(to.size()) - 2;  // the image of from[0] lies near to's end
   double sum = 0;
   for (int k = 0; k < m; ++k) {
     const Vec3 p = (T.row(k) + qm).transpose();
-    const double d = distance_to_polyline(p, to);
+    const double d = std::sqrt(geometry::polyline_distance_squared(p, to, runs, hint));
     sum += d * d;
   }
   return std::sqrt(sum / m);
@@ -77,16 +70,12 @@ double affine_residual(const Polyline3& from, const Polyline3& to) {
 
 double one_way_deviation(const SegmentShape& i, const Vec3& ti, const SegmentShape& j) {
   const double eps = 1e-9 * std::max(i.length, j.length);
+  const geometry::BallRuns runs = geometry::ball_runs(j.samples);
+  int hint = 0;
   double sum = 0;
   int count = 0;
   for (const Vec3& p : i.samples) {
-    double best = -2;
-    for (const Vec3& x : j.samples) {
-      const Vec3 d = x - p;
-      const double nd = d.norm();
-      if (nd <= eps) continue;
-      best = std::max(best, ti.dot(d) / nd);
-    }
+    const double best = geometry::best_alignment(p, ti, j.samples, runs, eps, hint);
     if (best < -1.5) continue;
     sum += std::acos(std::clamp(best, -1.0, 1.0));
     ++count;
