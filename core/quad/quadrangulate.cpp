@@ -23,6 +23,7 @@
 #include "core/quad/find_cycles.h"
 #include "core/quad/interior_loops.h"
 #include "core/quad/interval_assignment.h"
+#include "core/quad/parallel_cycles.h"
 #include "core/quad/transition_patch.h"
 #include "core/union_find.h"
 
@@ -457,9 +458,10 @@ void Pipeline::segment_cycles() {
   real_corners.assign(static_cast<size_t>(n_cycles), {});  // never merged (3.3)
   general.assign(static_cast<size_t>(n_cycles), std::nullopt);
   unsurfaced.assign(static_cast<size_t>(n_cycles), std::nullopt);
-  for (int c = 0; c < n_cycles; ++c) {
+  // Cycles are laid out independently, each writing only its own entries.
+  parallel_cycles(n_cycles, options.layout_threads, [&](int c) {
     deadline.check("segmentation");
-    if (holes.is_hole[static_cast<size_t>(c)]) continue;
+    if (holes.is_hole[static_cast<size_t>(c)]) return;
     const CycleBoundary& b = boundary[static_cast<size_t>(c)];
     const Corners corners = find_corners(b.points, b.step_start, options.corners);
     corner_samples[static_cast<size_t>(c)] = corners.samples;
@@ -469,7 +471,7 @@ void Pipeline::segment_cycles() {
       // its boundary vertices become this cycle's breakpoints.
       segment_general(c);
     }
-  }
+  });
 }
 
 /// Cycle c laid out by the general layouter; its boundary vertices become its breaks. A found cycle it cannot lay out is recorded in

@@ -34,6 +34,11 @@ struct QuadrangulateOptions {
   /// meshed as a transition patch (core/quad/transition_patch.h) instead of a grid over a
   /// resampled side, which has T-junctions along it (thesis 3.3, second stage). Ours.
   bool transition_patches = true;
+  /// Threads that lay out cycles at once (stage "segmentation"), the caller's included;
+  /// <= 0 means std::thread::hardware_concurrency(). All calls of a process share one budget
+  /// of that many threads (core/quad/parallel_cycles.h), so a server running several
+  /// requests does not oversubscribe its cores. The result does not depend on it.
+  int layout_threads = 0;
   /// Network-wide interval assignment (thesis 3.3): CBC's integer program, greedy fallback.
   IntervalOptions intervals;
 };

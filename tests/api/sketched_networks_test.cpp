@@ -223,6 +223,34 @@ TEST(SketchedNetworks, SpaceshipDoesNotDependOnTheSolversTimeBudget) {
     EXPECT_NE(std::string(e.what()).find("interval assignment"), std::string::npos) << e.what();
   }
 }
+TEST(SketchedNetworks, ParallelLayoutEqualsSerialLayout) {
+  // Iron's 34 found cycles, one the layouter leaves out: laid out on one thread and on four,
+  // the answer is the same to the last bit.
+  const quad::CurveNetwork input = shared_network("iron");
+  quad::QuadrangulateOptions serial, parallel;
+  serial.layout_threads = 1;
+  parallel.layout_threads = 4;
+  const quad::Quadrangulation s = quad::quadrangulate(input, serial, Deadline(600));
+  const quad::Quadrangulation p = quad::quadrangulate(input, parallel, Deadline(600));
+  EXPECT_EQ(s.unsurfaced_cycles - s.left_out_faces, 1);
+  EXPECT_TRUE(p.mesh.vertices == s.mesh.vertices);
+  EXPECT_TRUE(p.mesh.faces == s.mesh.faces);
+  ASSERT_EQ(p.patches.size(), s.patches.size());
+  for (size_t k = 0; k < s.patches.size(); ++k) {
+    EXPECT_EQ(p.patches[k].cycle, s.patches[k].cycle);
+    EXPECT_EQ(p.patches[k].corners, s.patches[k].corners);
+  }
+  ASSERT_EQ(p.cycles.size(), s.cycles.size());
+  for (size_t c = 0; c < s.cycles.size(); ++c) {
+    EXPECT_EQ(p.cycles[c].segment_breaks, s.cycles[c].segment_breaks) << c;
+    EXPECT_EQ(p.cycles[c].pairs, s.cycles[c].pairs) << c;
+    EXPECT_EQ(p.cycles[c].matching_cost, s.cycles[c].matching_cost) << c;
+    EXPECT_EQ(p.cycles[c].surfaced, s.cycles[c].surfaced) << c;
+    EXPECT_EQ(p.cycles[c].reason, s.cycles[c].reason) << c;
+  }
+  EXPECT_EQ(p.t_junctions, s.t_junctions);
+  EXPECT_EQ(p.watertight, s.watertight);
+}
 
 }  // namespace
 }  // namespace sketchlift::api
