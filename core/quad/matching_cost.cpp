@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/geometry/ball_runs.h"
+#include "core/geometry/polyline_search.h"
 
 namespace sketchlift::quad {
 namespace {
@@ -70,12 +70,11 @@ double affine_residual(const Polyline3& from, const Polyline3& to) {
 
 double one_way_deviation(const SegmentShape& i, const Vec3& ti, const SegmentShape& j) {
   const double eps = 1e-9 * std::max(i.length, j.length);
-  const geometry::BallRuns runs = geometry::ball_runs(j.samples);
-  int hint = 0;
+  const geometry::PointColumns to = geometry::point_columns(j.samples);
   double sum = 0;
   int count = 0;
   for (const Vec3& p : i.samples) {
-    const double best = geometry::best_alignment(p, ti, j.samples, runs, eps, hint);
+    const double best = geometry::best_alignment(p, ti, to, eps);
     if (best < -1.5) continue;
     sum += std::acos(std::clamp(best, -1.0, 1.0));
     ++count;

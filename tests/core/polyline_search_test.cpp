@@ -1,4 +1,4 @@
-#include "core/geometry/ball_runs.h"
+#include "core/geometry/polyline_search.h"
 
 #include <gtest/gtest.h>
 
@@ -42,7 +42,7 @@ Polyline3 random_polyline(std::mt19937& rng, int n, double step) {
   return out;
 }
 
-TEST(BallRuns, EveryPointLiesInItsRunsBall) {
+TEST(PolylineSearch, EveryPointLiesInItsRunsBall) {
   std::mt19937 rng(7);
   for (int n : {1, 2, 3, 9, 50, 51, 200}) {
     const Polyline3 line = random_polyline(rng, n, 0.1);
@@ -60,7 +60,7 @@ TEST(BallRuns, EveryPointLiesInItsRunsBall) {
   }
 }
 
-TEST(BallRuns, ClosestSegmentEqualsBruteForceExactly) {
+TEST(PolylineSearch, ClosestSegmentEqualsBruteForceExactly) {
   std::mt19937 rng(11);
   int queries_checked = 0;
   for (int trial = 0; trial < 300; ++trial) {
@@ -85,7 +85,7 @@ TEST(BallRuns, ClosestSegmentEqualsBruteForceExactly) {
   EXPECT_GT(queries_checked, 20000);
 }
 
-TEST(BallRuns, ClosestSegmentOfTooShortLinesIsInfinite) {
+TEST(PolylineSearch, ClosestSegmentOfTooShortLinesIsInfinite) {
   int hint = 0;
   const Polyline3 one{Vec3(1, 2, 3)};
   EXPECT_EQ(polyline_distance_squared(Vec3::Zero(), one, ball_runs(one), hint), std::numeric_limits<double>::infinity());
@@ -93,41 +93,40 @@ TEST(BallRuns, ClosestSegmentOfTooShortLinesIsInfinite) {
   EXPECT_EQ(polyline_distance_squared(Vec3::Zero(), none, ball_runs(none), hint), std::numeric_limits<double>::infinity());
 }
 
-TEST(BallRuns, BestAlignmentEqualsBruteForceExactly) {
+TEST(PolylineSearch, BestAlignmentEqualsBruteForceExactly) {
   std::mt19937 rng(13);
   std::normal_distribution<double> g(0, 1);
   std::uniform_real_distribution<double> u(0, 1);
   for (int trial = 0; trial < 400; ++trial) {
     const int n = 1 + trial % 60;
-    const Polyline3 to = random_polyline(rng, n, trial % 4 == 0 ? 1e-3 : 0.1);
-    const BallRuns runs = ball_runs(to);
+    Polyline3 to = random_polyline(rng, n, trial % 4 == 0 ? 1e-3 : 0.1);
+    const Vec3 offset = trial % 5 == 0 ? Vec3(1e4, -3e3, 7e2) : Vec3::Zero();  // rounding far from 0
+    for (Vec3& x : to) x += offset;
+    const PointColumns columns = point_columns(to);
     // Queries: a polyline near `to` (as the opposite side of a cycle), points of `to`
     // itself (skipped by eps), and far points.
     Polyline3 from = random_polyline(rng, 50, 0.05);
+    for (Vec3& x : from) x += offset;
     for (int k = 0; k < n; k += 4) from.push_back(to[static_cast<size_t>(k)]);
     from.push_back(Vec3(40, 0, 0));
     const double eps = trial % 2 ? 1e-9 : 0.05;
     Vec3 t(g(rng), g(rng), g(rng));
     if (trial % 3) t.normalize();  // directions are unit in use; others must work too
     if (trial % 17 == 0) t = Vec3::Zero();
-    int hint = 0;
     for (const Vec3& p : from) {
       // Some queries look straight at a point of `to`, where the best is exactly 1.
       const Vec3 tq = u(rng) < 0.1 ? Vec3((to[static_cast<size_t>(trial % n)] - p).normalized()) : t;
       if (!tq.allFinite()) continue;
-      const double fast = best_alignment(p, tq, to, runs, eps, hint);
-      ASSERT_EQ(fast, brute_alignment(p, tq, to, eps)) << "trial " << trial;
-      ASSERT_GE(hint, 0);
-      ASSERT_LT(hint, n);
+      ASSERT_EQ(best_alignment(p, tq, columns, eps), brute_alignment(p, tq, to, eps)) << "trial " << trial;
     }
   }
 }
 
-TEST(BallRuns, BestAlignmentWithEveryPointTooCloseIsMinusTwo) {
+TEST(PolylineSearch, BestAlignmentWithEveryPointTooCloseIsMinusTwo) {
   const Polyline3 to{Vec3(0, 0, 0), Vec3(1e-12, 0, 0)};
-  int hint = 0;
-  EXPECT_EQ(best_alignment(Vec3::Zero(), Vec3::UnitX(), to, ball_runs(to), 1e-9, hint), -2);
-  EXPECT_EQ(best_alignment(Vec3(-1, 0, 0), Vec3::UnitX(), to, ball_runs(to), 1e-9, hint), 1);
+  EXPECT_EQ(best_alignment(Vec3::Zero(), Vec3::UnitX(), point_columns(to), 1e-9), -2);
+  EXPECT_EQ(best_alignment(Vec3(-1, 0, 0), Vec3::UnitX(), point_columns(to), 1e-9), 1);
+  EXPECT_EQ(best_alignment(Vec3::Zero(), Vec3::UnitX(), point_columns({}), 1e-9), -2);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// core/geometry/ball_runs.h — exact searches over a polyline pruned by bounding balls of
-// runs of consecutive points.
+// core/geometry/polyline_search.h — exact searches over a polyline's points: the closest
+// segment (pruned by bounding balls of runs of segments) and the best-aligned direction
+// (vectorised). Each returns the brute-force loop's number to the last bit.
 #pragma once
 #include <algorithm>
 #include <vector>
@@ -8,9 +9,9 @@
 
 namespace sketchlift::geometry {
 
-/// Runs of consecutive points of a polyline, each under a bounding ball. Run r holds the
+/// Runs of consecutive segments of a polyline, each under a bounding ball. Run r holds the
 /// points begin(r) .. end(r) inclusive (neighbouring runs share their end point), so the
-/// ball of a run holds its points and every segment between them.
+/// ball of a run holds every segment between them.
 struct BallRuns {
   int run = 8;                  ///< segments per run (the last run may have fewer)
   int points = 0;               ///< points of the polyline
@@ -40,11 +41,19 @@ BallRuns ball_runs(const Polyline3& points, int run = 8);
 /// tried first and becomes the closest one, so a walk along nearby points stays O(runs).
 double polyline_distance_squared(const Vec3& p, const Polyline3& line, const BallRuns& runs, int& hint);
 
-/// The largest t.(x - p) / |x - p| over the points x of `points` with |x - p| > eps, or -2
-/// when there is none: the same number as the brute-force maximum; runs whose ball lies
-/// outside the cone about t that the best so far allows are skipped. `hint` (in/out) is the
-/// point tried first and becomes the best one.
-double best_alignment(const Vec3& p, const Vec3& t, const Polyline3& points, const BallRuns& runs,
-                      double eps, int& hint);
+/// The points of a polyline coordinate by coordinate, padded with NaN to a multiple of 4,
+/// for best_alignment.
+struct PointColumns {
+  int points = 0;
+  std::vector<double> x, y, z;
+};
+
+PointColumns point_columns(const Polyline3& points);
+
+/// The largest t.(x - p) / |x - p| over the points x with |x - p| > eps, or -2 when there is
+/// none: the number of the scalar loop (`d = x - p; nd = d.norm(); best = max(best,
+/// t.dot(d) / nd)`), evaluated four points at a time with AVX where the CPU has it (the same
+/// IEEE operations in the same order; no fused multiply-add). O(n).
+double best_alignment(const Vec3& p, const Vec3& t, const PointColumns& points, double eps);
 
 }  // namespace sketchlift::geometry

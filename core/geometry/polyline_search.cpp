@@ -1,0 +1,136 @@
+// core/geometry/polyline_search.cpp — pruned closest-segment and vectorised best-direction
+// searches.
+#include "core/geometry/polyline_search.h"
+
+#include <cmath>
+#include <limits>
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define SKETCHLIFT_AVX_SEARCH 1
+#endif
+
+namespace sketchlift::geometry {
+namespace {
+
+/// Relative slack on every ball: far above the rounding of the bounds and of the searched
+/// numbers themselves, far below any gap that decides a search.
+constexpr double kSlack = 1e-10;
+
+}  // namespace
+
+BallRuns ball_runs(const Polyline3& points, int run) {
+  BallRuns out;
+  out.run = std::max(1, run);
+  out.points = static_cast<int>(points.size());
+  if (points.empty()) return out;
+  const int runs = std::max(1, (out.points - 1 + out.run - 1) / out.run);
+  out.centre.resize(static_cast<size_t>(runs));
+  out.radius.resize(static_cast<size_t>(runs));
+  for (int r = 0; r < runs; ++r) {
+    Vec3 lo = points[static_cast<size_t>(out.begin(r))], hi = lo;
+    for (int k = out.begin(r); k <= out.end(r); ++k) {
+      lo = lo.cwiseMin(points[static_cast<size_t>(k)]);
+      hi = hi.cwiseMax(points[static_cast<size_t>(k)]);
+    }
+    const Vec3 c = 0.5 * (lo + hi);
+    double r2 = 0;
+    for (int k = out.begin(r); k <= out.end(r); ++k) r2 = std::max(r2, (points[static_cast<size_t>(k)] - c).squaredNorm());
+    const double rad = std::sqrt(r2);
+    out.centre[static_cast<size_t>(r)] = c;
+    out.radius[static_cast<size_t>(r)] = rad + kSlack * (c.cwiseAbs().maxCoeff() + rad);
+  }
+  return out;
+}
+
+double polyline_distance_squared(const Vec3& p, const Polyline3& line, const BallRuns& runs, int& hint) {
+  const int segments = static_cast<int>(line.size()) - 1;
+  if (segments < 1) return std::numeric_limits<double>::infinity();
+  hint = std::clamp(hint, 0, segments - 1);
+  const double p_slack = kSlack * p.cwiseAbs().maxCoeff();
+  int arg = hint;
+  double best = segment_distance_squared(p, line[static_cast<size_t>(hint)], line[static_cast<size_t>(hint) + 1]);
+  if (!(best < std::numeric_limits<double>::infinity())) best = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < runs.size(); ++r) {
+    // Every point of the run's segments is farther from p than the best when p lies
+    // outside the run's ball grown by the best distance.
+    const double within = runs.radius[static_cast<size_t>(r)] + std::sqrt(best) + p_slack;
+    if ((p - runs.centre[static_cast<size_t>(r)]).squaredNorm() > within * within) continue;
+    for (int k = runs.begin(r); k < runs.end(r); ++k) {
+      const double d2 = segment_distance_squared(p, line[static_cast<size_t>(k)], line[static_cast<size_t>(k) + 1]);
+      if (d2 < best) {
+        best = d2;
+        arg = k;
+      }
+    }
+  }
+  hint = arg;
+  return best;
+}
+
+PointColumns point_columns(const Polyline3& points) {
+  PointColumns out;
+  out.points = static_cast<int>(points.size());
+  const size_t padded = (points.size() + 3) / 4 * 4;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  out.x.assign(padded, nan);
+  out.y.assign(padded, nan);
+  out.z.assign(padded, nan);
+  for (size_t k = 0; k < points.size(); ++k) {
+    out.x[k] = points[k].x();
+    out.y[k] = points[k].y();
+    out.z[k] = points[k].z();
+  }
+  return out;
+}
+
+namespace {
+
+/// The scalar loop: Eigen's dot and squared norm of a 3-vector add (x + y) + z.
+double best_alignment_scalar(const Vec3& p, const Vec3& t, const PointColumns& c, double eps) {
+  double best = -2;
+  for (int k = 0; k < c.points; ++k) {
+    const Vec3 d = Vec3(c.x[static_cast<size_t>(k)], c.y[static_cast<size_t>(k)], c.z[static_cast<size_t>(k)]) - p;
+    const double nd = d.norm();
+    if (nd <= eps) continue;
+    best = std::max(best, t.dot(d) / nd);
+  }
+  return best;
+}
+
+#ifdef SKETCHLIFT_AVX_SEARCH
+/// Four lanes of the scalar loop. Padding lanes are NaN, fail `nd > eps` and count as -2,
+/// as a skipped point does; max_pd(v, best) keeps best unless v > best, as std::max(best, v).
+__attribute__((target("avx"))) double best_alignment_avx(const Vec3& p, const Vec3& t, const PointColumns& c,
+                                                         double eps) {
+  const __m256d px = _mm256_set1_pd(p.x()), py = _mm256_set1_pd(p.y()), pz = _mm256_set1_pd(p.z());
+  const __m256d tx = _mm256_set1_pd(t.x()), ty = _mm256_set1_pd(t.y()), tz = _mm256_set1_pd(t.z());
+  const __m256d e = _mm256_set1_pd(eps), none = _mm256_set1_pd(-2);
+  __m256d best = none;
+  for (size_t k = 0; k < c.x.size(); k += 4) {
+    const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(&c.x[k]), px);
+    const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(&c.y[k]), py);
+    const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(&c.z[k]), pz);
+    const __m256d sq = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
+    const __m256d nd = _mm256_sqrt_pd(sq);
+    const __m256d dot = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(tx, dx), _mm256_mul_pd(ty, dy)), _mm256_mul_pd(tz, dz));
+    const __m256d v = _mm256_blendv_pd(none, _mm256_div_pd(dot, nd), _mm256_cmp_pd(nd, e, _CMP_GT_OQ));
+    best = _mm256_max_pd(v, best);
+  }
+  alignas(32) double lanes[4];
+  _mm256_store_pd(lanes, best);
+  return std::max(std::max(lanes[0], lanes[1]), std::max(lanes[2], lanes[3]));
+}
+
+const bool has_avx = __builtin_cpu_supports("avx");
+#endif
+
+}  // namespace
+
+double best_alignment(const Vec3& p, const Vec3& t, const PointColumns& points, double eps) {
+#ifdef SKETCHLIFT_AVX_SEARCH
+  if (has_avx) return best_alignment_avx(p, t, points, eps);
+#endif
+  return best_alignment_scalar(p, t, points, eps);
+}
+
+}  // namespace sketchlift::geometry
