@@ -13,6 +13,11 @@
 // find_cycles alone on the network with k - 1 points inserted into every curve segment
 // (k = 1, 10): the cost as the input grows, with counters points, cycles, left_out (traced
 // faces not kept), closed_gaps and dangling.
+// BM_NetworkCycles/<name>/<k>/threads:<t> surfaces the first k of the cycles find_cycles
+// finds on boat, car and spaceship (those the full run surfaces, holes aside; less any that
+// fold among the first k alone), given as explicit cycles, with QuadrangulateOptions::layout_threads = t: how the end-to-end time
+// grows with the number of cycles (issue 11), in wall time ("Time") and the CPU time of all
+// threads ("CPU"); counters cycles, quads, ms_per_cycle (wall).
 // Run: build/bench/network_coverage_bench --benchmark_counters_tabular=true (the deadline is
 // 600 s wall: CPU time is the measure on a loaded machine)
 #include <benchmark/benchmark.h>
@@ -20,12 +25,14 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "api/curves_request.h"
 #include "core/deadline.h"
+#include "core/errors.h"
 #include "core/eval/curve_coverage.h"
 #include "core/quad/find_cycles.h"
 #include "core/quad/quadrangulate.h"
@@ -108,6 +115,57 @@ void run_find_cycles(benchmark::State& state, const std::string& path, int k) {
   state.counters["dangling"] = search.dropped_dangling;
 }
 
+/// The cycles of `path`'s network that find_cycles finds and the full run surfaces, in the
+/// found order, as explicit cycles (faces with holes left out).
+quad::CurveNetwork surfaced_cycles(const std::string& path) {
+  const quad::CurveNetwork input = api::parse_curves_obj(read_file(path), api::Limits{}).network;
+  const quad::CycleSearch search = quad::find_cycles(input, {}, Deadline(600.0));
+  const quad::Quadrangulation full = quad::quadrangulate(input, {}, Deadline(600.0));
+  std::vector<char> in_hole(search.network.cycles.size(), 0);
+  for (const auto& h : search.network.holes)
+    for (int c : h) in_hole[static_cast<size_t>(c)] = 1;
+  quad::CurveNetwork out;
+  out.curves = search.network.curves;
+  for (size_t c = 0; c < search.network.cycles.size(); ++c)
+    if (c < full.cycles.size() && full.cycles[c].surfaced && !in_hole[c]) out.cycles.push_back(search.network.cycles[c]);
+  return out;
+}
+
+/// The first k cycles of `all`, less those that cannot be surfaced among these alone (a
+/// requested cycle that folds is Unsolvable at "/cycles/<i>"; found among all, it was
+/// dropped quietly). Untimed.
+quad::CurveNetwork first_cycles(const quad::CurveNetwork& all, int k) {
+  quad::CurveNetwork network = all;
+  network.cycles.resize(std::min(network.cycles.size(), static_cast<size_t>(k)));
+  for (;;) {
+    try {
+      quad::quadrangulate(network, {}, Deadline(600.0));
+      return network;
+    } catch (const Unsolvable& e) {
+      const std::string prefix = "/cycles/";
+      if (e.where().empty() || e.where()[0].pointer.rfind(prefix, 0) != 0) throw;
+      const size_t c = std::stoul(e.where()[0].pointer.substr(prefix.size()));
+      if (c >= network.cycles.size()) throw;
+      network.cycles.erase(network.cycles.begin() + static_cast<std::ptrdiff_t>(c));
+    }
+  }
+}
+
+void run_cycles(benchmark::State& state, const quad::CurveNetwork& all, int k, int threads) {
+  const quad::CurveNetwork network = first_cycles(all, k);
+  quad::QuadrangulateOptions options;
+  options.layout_threads = threads;
+  quad::Quadrangulation result;
+  for (auto _ : state) {
+    result = quad::quadrangulate(network, options, Deadline(600.0));
+    benchmark::DoNotOptimize(result.mesh.faces.size());
+  }
+  state.counters["cycles"] = static_cast<double>(network.cycles.size());
+  state.counters["quads"] = static_cast<double>(result.mesh.faces.size());
+  state.counters["ms_per_cycle"] = benchmark::Counter(
+      1e3 / static_cast<double>(network.cycles.size()), benchmark::Counter::kAvgIterations);
+}
+
 const int registered = [] {
   for (const std::string& path : network_files()) {
     const std::string name = std::filesystem::path(path).stem().string();
@@ -124,6 +182,27 @@ const int registered = [] {
                                    [path, k](benchmark::State& s) { run_find_cycles(s, path, k); })
           ->Unit(benchmark::kMillisecond)
           ->Iterations(2);
+  }
+  for (const char* name : {"boat", "car", "spaceship"}) {
+    const std::string path = std::string(SKETCHLIFT_SHARED_DATA "/networks/") + name + ".obj";
+    auto network = std::make_shared<quad::CurveNetwork>();
+    for (int k : {1, 2, 4, 8, 16, 32, 64})
+      for (int threads : {1, 2})
+        benchmark::RegisterBenchmark(
+            ("BM_NetworkCycles/" + std::string(name) + "/" + std::to_string(k) + "/threads:" + std::to_string(threads)).c_str(),
+            [path, network, k, threads](benchmark::State& s) {
+              // Cycle finding and the full run happen once, at the first of these that runs.
+              if (network->curves.empty()) *network = surfaced_cycles(path);
+              if (k / 2 >= static_cast<int>(network->cycles.size())) {
+                s.SkipWithError("the smaller k has every cycle already");
+                return;
+              }
+              run_cycles(s, *network, k, threads);
+            })
+            ->Unit(benchmark::kMillisecond)
+            ->Iterations(2)
+            ->UseRealTime()
+            ->MeasureProcessCPUTime();
   }
   return 0;
 }();
