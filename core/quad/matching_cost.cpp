@@ -43,7 +43,7 @@ Vec3 best_fit_normal(const std::vector<const Polyline3*>& sets, const Vec3& refe
 
 /// RMS closest-point distance from the affine image of `from` to `to`; `to` is walked
 /// backwards so that opposite sides of a cycle correspond end to end.
-double affine_residual(const Polyline3& from, const Polyline3& to) {
+double affine_residual(const Polyline3& from, const Polyline3& to, const geometry::BallRuns& runs) {
   const int m = static_cast<int>(std::min(from.size(), to.size()));
   Eigen::MatrixXd P(m, 3), Q(m, 3);
   for (int k = 0; k < m; ++k) {
@@ -57,7 +57,6 @@ double affine_residual(const Polyline3& from, const Polyline3& to) {
   cod.setThreshold(1e-9);
   const Eigen::MatrixXd A = cod.solve(Q);
   const Eigen::MatrixXd T = P * A;
-  const geometry::BallRuns runs = geometry::ball_runs(to);
   int hint = static_cast<int>(to.size()) - 2;  // the image of from[0] lies near to's end
   double sum = 0;
   for (int k = 0; k < m; ++k) {
@@ -68,9 +67,23 @@ double affine_residual(const Polyline3& from, const Polyline3& to) {
   return std::sqrt(sum / m);
 }
 
+/// `s.columns` / `s.runs`, or those of `s.samples` in `scratch` when they do not match them.
+const geometry::PointColumns& columns_of(const SegmentShape& s, geometry::PointColumns& scratch) {
+  if (s.columns.points == static_cast<int>(s.samples.size())) return s.columns;
+  scratch = geometry::point_columns(s.samples);
+  return scratch;
+}
+
+const geometry::BallRuns& runs_of(const SegmentShape& s, geometry::BallRuns& scratch) {
+  if (s.runs.points == static_cast<int>(s.samples.size())) return s.runs;
+  scratch = geometry::ball_runs(s.samples);
+  return scratch;
+}
+
 double one_way_deviation(const SegmentShape& i, const Vec3& ti, const SegmentShape& j) {
   const double eps = 1e-9 * std::max(i.length, j.length);
-  const geometry::PointColumns to = geometry::point_columns(j.samples);
+  geometry::PointColumns scratch;
+  const geometry::PointColumns& to = columns_of(j, scratch);
   double sum = 0;
   int count = 0;
   for (const Vec3& p : i.samples) {
@@ -110,6 +123,8 @@ std::vector<SegmentShape> segment_shapes(const ClosedCurve& curve, const Segment
     for (const Vec3& p : s.samples) s.centre += p;
     s.centre /= static_cast<double>(s.samples.size());
     s.chord = safe_normalized(s.end - s.start, safe_normalized(s.samples[1] - s.samples[0], Vec3::UnitX()));
+    s.columns = geometry::point_columns(s.samples);
+    s.runs = geometry::ball_runs(s.samples);
   }
   for (int k = 0; k < n; ++k) {
     SegmentShape& s = shapes[k];
@@ -197,8 +212,9 @@ double segment_similarity(const SegmentShape& i, const SegmentShape& j, double d
                           const MatchingCostOptions& options) {
   const double d = diameter > 0 ? diameter : 1;
   const double dl = std::fabs(i.length - j.length) / d;
-  const double L = 0.5 * (affine_residual(i.samples, j.samples) +
-                          affine_residual(j.samples, i.samples)) / d;
+  geometry::BallRuns si, sj;
+  const double L = 0.5 * (affine_residual(i.samples, j.samples, runs_of(j, sj)) +
+                          affine_residual(j.samples, i.samples, runs_of(i, si))) / d;
   const double sigma2 = options.sigma * options.sigma;
   return 0.5 * dl + 0.5 * (1 - std::exp(-L * L / sigma2));
 }

@@ -2,9 +2,11 @@
 #pragma once
 #include <Eigen/Core>
 #include <array>
-#include <map>
+#include <functional>
+#include <unordered_map>
 #include <vector>
 
+#include "core/geometry/polyline_search.h"
 #include "core/quad/closed_curve.h"
 #include "core/quad/segmentation.h"
 
@@ -31,14 +33,28 @@ struct SegmentShape {
   Vec3 normal;         ///< n_i: unit, perpendicular to the chord in that plane, pointing inside
   double length = 0;   ///< arc length
   double from = 0, to = 0;  ///< arc-length interval on the loop (identifies the segment)
+  /// The samples column by column and in ball runs, for the searches of
+  /// core/geometry/polyline_search.h (set by segment_shapes; recomputed when they do not
+  /// match `samples`).
+  geometry::PointColumns columns;
+  geometry::BallRuns runs;
 };
 
 /// Memo of the direction-independent part of c_ij (similarity and distance terms) keyed by
 /// the two segments' arc intervals; refinement re-evaluates the same pairs many times.
 /// Bridge curvatures are memoised too, keyed by both intervals and both directions.
 struct PairTermCache {
-  std::map<std::array<double, 4>, double> rest;
-  std::map<std::array<double, 10>, double> bridge;
+  /// Hash of the keys' values (0 and -0 alike, as == has them).
+  struct KeyHash {
+    template <size_t N>
+    size_t operator()(const std::array<double, N>& key) const noexcept {
+      size_t h = 0;
+      for (double v : key) h = h * 1000003u ^ std::hash<double>{}(v == 0 ? 0.0 : v);
+      return h;
+    }
+  };
+  std::unordered_map<std::array<double, 4>, double, KeyHash> rest;
+  std::unordered_map<std::array<double, 10>, double, KeyHash> bridge;
 };
 
 /// Shapes of every segment. The loop runs counter-clockwise about its vector-area normal,
