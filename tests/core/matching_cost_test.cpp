@@ -77,5 +77,32 @@ TEST(MatchingCost, CylinderPieceBoundaryPairsOppositeSides) {
   EXPECT_EQ(m.matching.partner, (std::vector<int>{2, 3, 0, 1}));
 }
 
+TEST(MatchingCost, CachedCostsEqualFreshOnesAndHandBuiltShapesTheirOwn) {
+  // An L on a saddle, split into eight segments; then one segment split again, as a
+  // refinement candidate: the cache serves the unchanged pairs, bit for bit.
+  Polyline3 loop = test::polygon2({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+  for (Vec3& p : loop) p.z() = 0.2 * (p.x() * p.x() - p.y() * p.y());
+  const ClosedCurve c = make_closed_curve(loop);
+  Segmentation seg;
+  for (int k = 0; k < 8; ++k) seg.breaks.push_back(c.length() * k / 8.0);
+  seg.locked.assign(8, 0);
+  PairTermCache cache;
+  for (const Segmentation& s : {seg, split_segment(seg, 3, c.length() * 3.5 / 8, c.length()), seg}) {
+    const auto shapes = segment_shapes(c, s);
+    const auto t = initial_bridge_directions(shapes);
+    const Eigen::MatrixXd fresh = matching_costs(shapes, t, c.diameter());
+    const Eigen::MatrixXd cached = matching_costs(shapes, t, c.diameter(), {}, &cache);
+    EXPECT_TRUE(cached == fresh);
+    // Shapes without their columns and ball runs (built by hand) compute them on the fly.
+    auto bare = shapes;
+    for (SegmentShape& b : bare) {
+      b.columns = {};
+      b.runs = {};
+    }
+    EXPECT_TRUE(matching_costs(bare, t, c.diameter()) == fresh);
+  }
+  EXPECT_EQ(cache.rest.size(), 28u + 15u);  // 8 choose 2, then the 2 x 7 + 1 pairs of the two halves
+}
+
 }  // namespace
 }  // namespace sketchlift::quad
