@@ -121,14 +121,22 @@ __attribute__((target("avx"))) double best_alignment_avx(const Vec3& p, const Ve
   return std::max(std::max(lanes[0], lanes[1]), std::max(lanes[2], lanes[3]));
 }
 
-const bool has_avx = __builtin_cpu_supports("avx");
+/// Read once, on first use: __builtin_cpu_init makes the check safe even when the first
+/// caller runs during static initialisation.
+bool has_avx() {
+  static const bool yes = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx") != 0;
+  }();
+  return yes;
+}
 #endif
 
 }  // namespace
 
 double best_alignment(const Vec3& p, const Vec3& t, const PointColumns& points, double eps) {
 #ifdef SKETCHLIFT_AVX_SEARCH
-  if (has_avx) return best_alignment_avx(p, t, points, eps);
+  if (has_avx()) return best_alignment_avx(p, t, points, eps);
 #endif
   return best_alignment_scalar(p, t, points, eps);
 }
