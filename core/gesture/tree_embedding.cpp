@@ -60,8 +60,10 @@ TreeMrf matching_mrf(const EmbeddingInput& input, const Deadline* deadline) {
   mrf.parent = s.node_parent;
   mrf.unary.resize(n);
   mrf.pairwise.resize(n);
-  // Directions (atan2) of every bone from its parent's location, for the triplet angles.
-  auto down = std::make_shared<std::vector<Eigen::MatrixXd>>(n);
+  // The triplet costs as data (directions of every bone from its parent's location, bind
+  // angles, contours), which the dynamic program evaluates inline.
+  auto angles = std::make_shared<AngleTriplets>();
+  angles->direction.resize(n);
   for (int i = 0; i < n; ++i) {
     for (const Candidate& c : cand[i].list) mrf.unary[i].push_back(c.unary);
     const int p = s.node_parent[i];
@@ -81,28 +83,35 @@ TreeMrf matching_mrf(const EmbeddingInput& input, const Deadline* deadline) {
         d(a, b) = std::atan2(v.y(), v.x());
       }
     mrf.pairwise[i] = std::move(m);
-    (*down)[i] = std::move(d);
+    angles->direction[i] = std::move(d);
   }
-  auto bind = std::make_shared<std::vector<double>>(n, M_PI);
+  angles->bind.assign(n, M_PI);
   for (int i = 0; i < n; ++i) {
     const int p = s.node_parent[i];
-    if (p >= 0 && s.node_parent[p] >= 0) (*bind)[i] = bind_angle(s, s.node_parent[p], p, i);
+    if (p >= 0 && s.node_parent[p] >= 0) angles->bind[i] = bind_angle(s, s.node_parent[p], p, i);
   }
   const std::vector<NodeCandidates>* cands = input.candidates;
   const std::vector<int> parent = s.node_parent;
   const CostOptions options = input.costs.options;
-  mrf.ternary = [down, bind, cands, parent, options](int i, int ag, int ap, int a) {
+  angles->contour.resize(n);
+  for (int i = 0; i < n; ++i)
+    for (const Candidate& c : cand[i].list) angles->contour[i].push_back(c.contour);
+  angles->sigma_shared = options.angle_sigma_shared;
+  angles->sigma_other = options.angle_sigma_other;
+  mrf.angles = angles;
+  // The plain form (mrf_energy, and the dynamic program without `angles`).
+  mrf.ternary = [angles, cands, parent, options](int i, int ag, int ap, int a) {
     const int p = parent[i];
     // Direction p -> g is the reverse of g -> p.
-    const double to_parent = (*down)[p](ag, ap) + M_PI;
-    const double to_child = (*down)[i](ap, a);
+    const double to_parent = angles->direction[p](ag, ap) + M_PI;
+    const double to_child = angles->direction[i](ap, a);
     // Both in [-pi, 2 pi]: their difference is within 3 pi of 0.
     double gamma = std::abs(to_parent - to_child);
     if (gamma > 2 * M_PI) gamma -= 2 * M_PI;
     if (gamma > M_PI) gamma = 2 * M_PI - gamma;
     const bool shared = shares_contour((*cands)[parent[p]].list[ag], (*cands)[p].list[ap],
                                        (*cands)[i].list[a]);
-    return angle_cost(gamma, (*bind)[i], shared, options);
+    return angle_cost(gamma, angles->bind[i], shared, options);
   };
   return mrf;
 }
@@ -218,7 +227,9 @@ Embedding embed_skeleton(const EmbeddingInput& input, const EmbeddingOptions& op
     return e.coverage >= options.min_coverage && e.overlaps == 0;
   };
   // The unrestricted minimum of E_match first (every terminal free).
-  const MrfSolution free = solve_tree_mrf(mrf, {}, deadline);
+  // The terminal search changes one terminal at a time: the other subtrees' tables are reused.
+  MrfCache cache;
+  const MrfSolution free = solve_tree_mrf(mrf, {}, deadline, &cache);
   if (!std::isfinite(free.energy))
     throw Unsolvable("/drawing", "no embedding of the skeleton on the drawing satisfies the "
                                  "contour orientation constraints");
@@ -234,7 +245,7 @@ Embedding embed_skeleton(const EmbeddingInput& input, const EmbeddingOptions& op
       std::vector<std::vector<int>> allowed(s.nodes());
       for (int u : terminals)
         if (u != t) allowed[u] = {labels[u]};
-      const NodeMarginals m = node_min_marginals(mrf, t, allowed, deadline);
+      const NodeMarginals m = node_min_marginals(mrf, t, allowed, deadline, &cache);
       std::vector<int> order(m.labels.size());
       for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
       std::stable_sort(order.begin(), order.end(),

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -49,6 +51,108 @@ double brute_force(const TreeMrf& mrf, std::vector<int>& labels, int i) {
     best = std::min(best, brute_force(mrf, labels, i + 1));
   }
   return best;
+}
+
+/// A random MRF whose triplet costs are AngleTriplets data (random directions, contours
+/// among 3, bind angles), with `ternary` the same costs through AngleTriplets::operator().
+/// K labels per node, 10% of the pairwise costs infinite.
+TreeMrf random_angle_mrf(std::mt19937& rng, int n, int k) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  TreeMrf mrf;
+  mrf.parent.push_back(-1);
+  for (int i = 1; i < n; ++i) mrf.parent.push_back(static_cast<int>(rng() % i));
+  auto angles = std::make_shared<AngleTriplets>();
+  angles->direction.resize(n);
+  angles->contour.resize(n);
+  angles->bind.resize(n);
+  angles->sigma_shared = M_PI / 3;
+  angles->sigma_other = M_PI / 6;
+  mrf.unary.assign(n, {});
+  mrf.pairwise.resize(n);
+  for (int i = 0; i < n; ++i) {
+    for (int a = 0; a < k; ++a) {
+      mrf.unary[i].push_back(u(rng));
+      angles->contour[i].push_back(static_cast<int>(rng() % 4) - 1);
+    }
+    angles->bind[i] = M_PI * u(rng);
+    if (i == 0) continue;
+    mrf.pairwise[i] = Eigen::MatrixXd(k, k);
+    angles->direction[i] = Eigen::MatrixXd(k, k);
+    for (int a = 0; a < k; ++a)
+      for (int b = 0; b < k; ++b) {
+        mrf.pairwise[i](a, b) = u(rng) < 0.1 ? std::numeric_limits<double>::infinity() : 2 * u(rng);
+        angles->direction[i](a, b) = M_PI * (2 * u(rng) - 1);
+      }
+  }
+  const std::vector<int> parent = mrf.parent;
+  mrf.ternary = [angles, parent](int i, int g, int p, int a) { return (*angles)(parent, i, g, p, a); };
+  mrf.angles = angles;
+  return mrf;
+}
+
+TEST(TreeMrf, AngleTripletDataEqualsBruteForceOnSmallTrees) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 100; ++trial) {
+    const int n = 2 + trial % 5;
+    const TreeMrf mrf = random_angle_mrf(rng, n, 3);
+    std::vector<int> labels(n, 0);
+    const double expected = brute_force(mrf, labels, 0);
+    const MrfSolution s = solve_tree_mrf(mrf);
+    if (std::isinf(expected)) {
+      EXPECT_TRUE(std::isinf(s.energy)) << "trial " << trial;
+      continue;
+    }
+    EXPECT_NEAR(s.energy, expected, 1e-12) << "trial " << trial;
+    EXPECT_NEAR(mrf_energy(mrf, s.labels), s.energy, 1e-12) << "trial " << trial;
+  }
+}
+
+// The inline triplet data and the subtree cache are the plain dynamic program's arithmetic:
+// identical labellings and bitwise-identical energies over a terminal-search-like sequence
+// of restrictions (one leaf freed at a time, the other leaves held).
+TEST(TreeMrf, FastPathGivesThePlainPathsLabellingsAndEnergies) {
+  std::mt19937 rng(2026);
+  const int n = 14;
+  const TreeMrf fast = random_angle_mrf(rng, n, 24);
+  TreeMrf plain = fast;
+  plain.angles.reset();
+  std::vector<int> leaves;
+  for (int i = 1; i < n; ++i)
+    if (std::find(fast.parent.begin(), fast.parent.end(), i) == fast.parent.end()) leaves.push_back(i);
+  ASSERT_GE(leaves.size(), 3u);
+  const MrfSolution a = solve_tree_mrf(plain);
+  MrfCache cache;
+  const MrfSolution b = solve_tree_mrf(fast, {}, nullptr, &cache);
+  ASSERT_TRUE(std::isfinite(a.energy));
+  EXPECT_EQ(a.labels, b.labels);
+  EXPECT_EQ(a.energy, b.energy);
+  std::vector<int> held = a.labels;
+  for (int sweep = 0; sweep < 2; ++sweep)
+    for (int t : leaves) {
+      std::vector<std::vector<int>> allowed(n);
+      for (int v : leaves)
+        if (v != t) allowed[v] = {held[v]};
+      const NodeMarginals ma = node_min_marginals(plain, t, allowed);
+      const NodeMarginals mb = node_min_marginals(fast, t, allowed, nullptr, &cache);
+      ASSERT_EQ(ma.labels, mb.labels);
+      ASSERT_EQ(ma.energy, mb.energy) << "leaf " << t;
+      // Hold the leaf at its second-best label so the next restriction differs.
+      std::vector<int> order(ma.energy.size());
+      for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+      std::stable_sort(order.begin(), order.end(),
+                       [&](int x, int y) { return ma.energy[x] < ma.energy[y]; });
+      for (int k : {order[0], order[1]}) {
+        if (!std::isfinite(ma.energy[k])) continue;
+        EXPECT_EQ(ma.labelling(k), mb.labelling(k)) << "leaf " << t;
+        EXPECT_NEAR(mrf_energy(plain, ma.labelling(k)), ma.energy[k], 1e-12);
+      }
+      held = ma.labelling(order[1]);
+      const MrfSolution sa = solve_tree_mrf(plain, allowed);
+      const MrfSolution sb = solve_tree_mrf(fast, allowed, nullptr, &cache);
+      EXPECT_EQ(sa.labels, sb.labels);
+      EXPECT_EQ(sa.energy, sb.energy);
+    }
+  EXPECT_GT(cache.hits, 0);
 }
 
 TEST(TreeMrf, DynamicProgramEqualsBruteForceOnSmallTrees) {
