@@ -36,7 +36,17 @@ struct Entry {
   int index;
 };
 
-void sort_entries(std::vector<Entry>& e) {
+/// Sorts the entries by (value, index) for scan. With `bounded` (the triplet costs lie in
+/// [0, 1], AngleTriplets) the entries above the least value + 1 are dropped first: the best
+/// sum is at most the least value + 1, so scan stops before any of them.
+void sort_entries(std::vector<Entry>& e, bool bounded) {
+  if (bounded && !e.empty()) {
+    double least = e[0].value;
+    for (const Entry& x : e) least = std::min(least, x.value);
+    const double reach = least + 1.0;
+    e.erase(std::remove_if(e.begin(), e.end(), [&](const Entry& x) { return x.value > reach; }),
+            e.end());
+  }
   std::sort(e.begin(), e.end(), [](const Entry& x, const Entry& y) {
     return x.value < y.value || (x.value == y.value && x.index < y.index);
   });
@@ -115,7 +125,7 @@ std::shared_ptr<const Tables> child_tables(const TreeMrf& mrf, const UpPass& u, 
       entries.push_back({v, angles ? angles->direction[c](lb, lk) : 0.0,
                          angles ? angles->contour[c][lk] : -1, k});
     }
-    sort_entries(entries);
+    sort_entries(entries, angles != nullptr);
     double best = kInf;
     int best_k = 0;
     if (!triplet) {
@@ -257,7 +267,7 @@ void outside_step(const TreeMrf& mrf, const UpPass& u, int i, const Eigen::Matri
       entries.push_back({v, data ? angles->direction[p](lx, la) + M_PI : 0.0,
                          data ? angles->contour[g][lx] : -1, x});
     }
-    sort_entries(entries);
+    sort_entries(entries, angles != nullptr);
     AngleCost cost;
     if (angles && triplet) {
       cost.mid = angles->contour[p][la];
