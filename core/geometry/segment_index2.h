@@ -32,6 +32,9 @@ class SegmentIndex2 {
   /// Every intersection of the ray o + t d, 0 < t <= max_t, sorted by t. d must be unit.
   std::vector<PolylineHit> ray_hits(const Vec2& o, const Vec2& d, double max_t) const;
 
+  /// !ray_hits(o, d, max_t).empty(), stopping at the first hit found.
+  bool ray_crosses(const Vec2& o, const Vec2& d, double max_t) const;
+
   /// The nearest point on any polyline within `radius` of p, or polyline = -1.
   PolylineHit nearest(const Vec2& p, double radius) const;
 

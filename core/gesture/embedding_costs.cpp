@@ -191,14 +191,17 @@ BoneTerms bone_terms(const CostContext& c, const Candidate& a, const Candidate& 
     t.consistency = 1.0;
   if (t.consistency == 0.0 && drawn > 1e-12) {
     const Vec2 d = (b.position - a.position) / drawn;
-    const bool any = !c.options.matched_contours || c.options.cross_any_stroke;
-    for (const geometry::PolylineHit& h : c.strokes->ray_hits(a.position, d, drawn)) {
-      bool own = any;
-      for (const BoneContour::Segment& g : bc.segments)
-        own = own || (h.polyline == g.stroke && (h.s >= g.lo && h.s <= g.hi) != g.wraps);
-      if (own) {
-        t.consistency = 1.0;
-        break;
+    if (!c.options.matched_contours || c.options.cross_any_stroke) {
+      if (c.strokes->ray_crosses(a.position, d, drawn)) t.consistency = 1.0;
+    } else {
+      for (const geometry::PolylineHit& h : c.strokes->ray_hits(a.position, d, drawn)) {
+        bool own = false;
+        for (const BoneContour::Segment& g : bc.segments)
+          own = own || (h.polyline == g.stroke && (h.s >= g.lo && h.s <= g.hi) != g.wraps);
+        if (own) {
+          t.consistency = 1.0;
+          break;
+        }
       }
     }
   }

@@ -103,5 +103,32 @@ TEST(SegmentIndex2, NearestMatchesBruteForce) {
   }
 }
 
+TEST(SegmentIndex2, RayCrossesExactlyWhenRayHitsFindsAHit) {
+  // Twenty circles of 50 segments; 2000 rays of every direction and length, some starting
+  // outside the grid: ray_crosses answers !ray_hits(...).empty() every time.
+  std::vector<Polyline2> lines;
+  for (int k = 0; k < 20; ++k) {
+    Polyline2 l;
+    for (int i = 0; i <= 50; ++i) {
+      const double a = 2 * std::numbers::pi * i / 50;
+      l.push_back(Vec2(k * 3.0, k * 1.0) + (1 + 0.1 * k) * Vec2(std::cos(a), std::sin(a)));
+    }
+    lines.push_back(l);
+  }
+  const SegmentIndex2 index(lines, std::vector<bool>(lines.size(), false));
+  int crossing = 0;
+  for (int q = 0; q < 2000; ++q) {
+    const Vec2 o(std::fmod(q * 0.37, 70.0) - 5, std::fmod(q * 0.71, 30.0) - 5);
+    const double a = q * 2.399963;
+    const Vec2 d(std::cos(a), std::sin(a));
+    const double length = 0.2 + std::fmod(q * 0.53, 12.0);
+    const bool hit = !index.ray_hits(o, d, length).empty();
+    EXPECT_EQ(index.ray_crosses(o, d, length), hit) << "ray " << q;
+    crossing += hit ? 1 : 0;
+  }
+  EXPECT_GT(crossing, 200);
+  EXPECT_LT(crossing, 1800);
+}
+
 }  // namespace
 }  // namespace sketchlift::geometry
