@@ -244,6 +244,9 @@ Pose3d solve_pose_3d(const Pose3dInput& in, const Pose3dOptions& o, const Deadli
   }
   double energy = merit(in, st, o, x, orders);
   double alpha = o.stabilizer;
+  solve::SparseInteriorPointOptions step_solver;
+  step_solver.tolerance = o.interior_tolerance;
+  step_solver.dual_tolerance = o.interior_dual_tolerance;
   for (int it = 0; it < o.max_iterations && st.variables > 0; ++it) {
     if (deadline) deadline->check("pose-from-gesture: 3D pose");
     out.iterations = it + 1;
@@ -260,7 +263,7 @@ Pose3d solve_pose_3d(const Pose3dInput& in, const Pose3dOptions& o, const Deadli
       sol = solve::solve_qp(free, {}, deadline);
       if (qp.inequality.rows() > 0 && qp.max_violation(sol.x) > 1e-9) {
         if (o.interior_point == Pose3dOptions::InteriorPoint::kSparse)
-          sol = solve::solve_qp_sparse_interior_point(qp, {}, deadline, &sol.x);
+          sol = solve::solve_qp_sparse_interior_point(qp, step_solver, deadline, &sol.x);
         else
           sol = solve::solve_qp(qp, {}, deadline, &sol.x);
       }

@@ -47,6 +47,14 @@ struct Pose3dOptions {
   /// solve::solve_qp (Ipopt). Both give the same step to the solvers' tolerances. Ours.
   enum class InteriorPoint { kSparse, kIpopt };
   InteriorPoint interior_point = InteriorPoint::kSparse;
+  /// The sparse interior point's primal and dual tolerances for these steps
+  /// (solve::SparseInteriorPointOptions; its defaults are 1e-9 and 1e-7). Ours: each step is
+  /// one linearisation that the next corrects, and at the defaults most constrained steps
+  /// ended with a failed factorisation near the optimum (complementarity 1e-12) and went to
+  /// Ipopt, 10 ms each; with these, 12 of 360 on the slowest case. The ground-truth errors
+  /// move by under 2e-5 of the height.
+  double interior_tolerance = 1e-7;
+  double interior_dual_tolerance = 1e-5;
 };
 
 struct Pose3dInput {
