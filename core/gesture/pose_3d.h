@@ -51,10 +51,9 @@ struct Pose3dOptions {
   /// (solve::SparseInteriorPointOptions; its defaults are 1e-9 and 1e-7). Ours: each step is
   /// one linearisation that the next corrects, and at the defaults most constrained steps
   /// ended with a failed factorisation near the optimum (complementarity 1e-12) and went to
-  /// Ipopt, 10 ms each; with these, 12 of 360 on the slowest case. The ground-truth errors
-  /// move by under 2e-5 of the height.
-  double interior_tolerance = 1e-7;
-  double interior_dual_tolerance = 1e-5;
+  /// Ipopt, about 10 ms each. The ground-truth errors move by under 2e-4 of the height.
+  double interior_tolerance = 1e-6;
+  double interior_dual_tolerance = 1e-4;
 };
 
 struct Pose3dInput {
