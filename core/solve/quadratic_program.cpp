@@ -45,11 +45,13 @@ QpBuilder::QpBuilder(int variables)
 
 void QpBuilder::add_squared(const LinearTerms& terms, double rhs, double weight) {
   if (weight == 0.0) return;
-  // w (a.x - b)^2 = 0.5 x' (2w a a') x - 2 w b a.x + w b^2
+  // w (a.x - b)^2 = 0.5 x' (2w a a') x - 2 w b a.x + w b^2; the row a joins J, 2w joins W.
+  const int row = static_cast<int>(residual_weights_.size());
   for (const auto& [i, ai] : terms) {
-    for (const auto& [j, aj] : terms) hessian_.emplace_back(i, j, 2.0 * weight * ai * aj);
+    residuals_.emplace_back(row, i, ai);
     gradient_[i] -= 2.0 * weight * rhs * ai;
   }
+  residual_weights_.push_back(2.0 * weight);
   constant_ += weight * rhs * rhs;
 }
 
@@ -78,7 +80,11 @@ void QpBuilder::set_bounds(int index, double lower, double upper) {
 
 QuadraticProgram QpBuilder::build() const {
   QuadraticProgram qp;
-  qp.hessian = from_triplets(n_, n_, hessian_);
+  const Eigen::SparseMatrix<double> j =
+      from_triplets(static_cast<int>(residual_weights_.size()), n_, residuals_);
+  const Eigen::SparseMatrix<double> jt = j.transpose();
+  qp.hessian = jt * (to_vector(residual_weights_).asDiagonal() * j);
+  qp.hessian.makeCompressed();
   qp.gradient = gradient_;
   qp.constant = constant_;
   qp.equality = from_triplets(static_cast<int>(equality_rhs_.size()), n_, equality_);

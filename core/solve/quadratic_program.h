@@ -60,7 +60,10 @@ class QpBuilder {
 
  private:
   int n_;
-  std::vector<Eigen::Triplet<double>> hessian_;
+  /// The squared residuals as rows of a sparse Jacobian J with weights W: H = J' W J,
+  /// formed once by build() (a residual of k terms stores k entries, not k^2).
+  std::vector<Eigen::Triplet<double>> residuals_;
+  std::vector<double> residual_weights_;
   Eigen::VectorXd gradient_;
   double constant_ = 0.0;
   std::vector<Eigen::Triplet<double>> equality_;

@@ -23,6 +23,24 @@ TEST(QuadraticProgram, BuilderAccumulatesSquaredResiduals) {
   EXPECT_NEAR(qp.objective(Eigen::Vector2d(0, 0)), 19.0, 1e-12);
 }
 
+TEST(QuadraticProgram, BuilderHessianIsTwiceTheWeightedOuterProducts) {
+  // 3 (x0 - 2 x2 - 1)^2 + 0.5 (x1 + x1 + x2)^2: a repeated index adds its coefficients, so
+  // the second residual is (2 x1 + x2). H = 2 * 3 a a' + 2 * 0.5 b b' with a = (1, 0, -2),
+  // b = (0, 2, 1); g = -2 * 3 * 1 * a; constant 3.
+  QpBuilder b(3);
+  b.add_squared({{0, 1.0}, {2, -2.0}}, 1.0, 3.0);
+  b.add_squared({{1, 1.0}, {1, 1.0}, {2, 1.0}}, 0.0, 0.5);
+  b.add_squared({{0, 1.0}}, 5.0, 0.0);  // weight 0 adds nothing
+  const QuadraticProgram qp = b.build();
+  Eigen::Matrix3d expected;
+  expected << 6, 0, -12,  //
+      0, 4, 2,            //
+      -12, 2, 25;
+  EXPECT_LT((Eigen::MatrixXd(qp.hessian) - expected).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((qp.gradient - Eigen::Vector3d(-6, 0, 12)).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_DOUBLE_EQ(qp.constant, 3.0);
+}
+
 TEST(QuadraticProgram, UnconstrainedLeastSquaresIsExact) {
   QpBuilder b(2);
   b.add_squared({{0, 1.0}}, 1.0);
