@@ -10,6 +10,7 @@
 #include "core/deadline.h"
 #include "core/errors.h"
 #include "core/solve/equality_elimination.h"
+#include "core/solve/supernodal_cholesky.h"
 
 namespace sketchlift::solve {
 namespace {
@@ -68,7 +69,8 @@ Ranges unit_ranges(const QuadraticProgram& qp) {
 
 /// The reduced KKT matrix K(D) = [H + C'DC + delta I, E'; E, -delta I] (lower triangle) with
 /// its pattern, ordering and symbolic factorisation fixed at construction; factor(D) only
-/// rewrites values.
+/// rewrites values. Without equality rows K(D) is positive definite and is factored by the
+/// supernodal Cholesky (supernodal_cholesky.h); with them, by Eigen's simplicial LDLT.
 class ReducedKkt {
  public:
   ReducedKkt(const QuadraticProgram& qp, const RowMatrix& c, double delta)
@@ -104,7 +106,10 @@ class ReducedKkt {
           }
     }
     row_start_.push_back(static_cast<int>(slot_.size()));
-    ldlt_.analyzePattern(matrix_);
+    if (definite())
+      llt_.analyze(matrix_);
+    else
+      ldlt_.analyzePattern(matrix_);
   }
 
   /// Factors K(D). False when the factorisation fails.
@@ -113,23 +118,27 @@ class ReducedKkt {
     double* values = matrix_.valuePtr();
     for (std::size_t r = 0; r + 1 < row_start_.size(); ++r)
       for (int k = row_start_[r]; k < row_start_[r + 1]; ++k) values[slot_[k]] += d[static_cast<Eigen::Index>(r)] * product_[k];
+    if (definite()) return llt_.factorize(matrix_);
     ldlt_.factorize(matrix_);
     return ldlt_.info() == Eigen::Success;
   }
 
   /// Solves the unregularised system with the last factorisation and iterative refinement.
   Vector solve(const Vector& rhs, int refinement_steps) const {
-    Vector y = ldlt_.solve(rhs);
+    Vector y = solve_once(rhs);
     const double scale = std::max(1.0, rhs.lpNorm<Eigen::Infinity>());
     for (int step = 0; step < refinement_steps; ++step) {
       const Vector r = rhs - (matrix_.selfadjointView<Eigen::Lower>() * y - regularization_.cwiseProduct(y));
       if (!(r.lpNorm<Eigen::Infinity>() > 1e-14 * scale)) break;
-      y += ldlt_.solve(r);
+      y += solve_once(r);
     }
     return y;
   }
 
  private:
+  bool definite() const { return me_ == 0; }
+  Vector solve_once(const Vector& rhs) const { return definite() ? llt_.solve(rhs) : Vector(ldlt_.solve(rhs)); }
+
   /// Index into the value array of entry (row, col), row >= col.
   int slot_of(Eigen::Index row, Eigen::Index col) const {
     const int* begin = matrix_.innerIndexPtr() + matrix_.outerIndexPtr()[col];
@@ -143,6 +152,7 @@ class ReducedKkt {
   std::vector<int> row_start_, slot_;
   std::vector<double> product_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
+  SupernodalCholesky llt_;
 };
 
 /// The iterate: x, equality multipliers nu, and per range row the slacks and multipliers of

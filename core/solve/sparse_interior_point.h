@@ -44,8 +44,8 @@ struct SparseInteriorPointOptions {
 /// bounds) gets a slack and a multiplier per finite side; these are eliminated, leaving the
 /// reduced KKT system [H + C'DC  E'; E  0] (D diagonal, > 0; E the equality rows left, none
 /// for the surfacing QP) whose pattern is H's plus C'C's: its fill-reducing ordering and
-/// symbolic factorisation are computed once, and every iteration costs one numeric LDLT and
-/// two solves. The interior-point iteration count does not depend on how many ranges bind,
+/// symbolic factorisation are computed once, and every iteration costs one numeric
+/// factorisation (supernodal Cholesky without E, simplicial LDLT with it) and two solves. The interior-point iteration count does not depend on how many ranges bind,
 /// and nearly parallel ranges (degenerate, as where two neighbours' slope ranges meet at a
 /// vertex's ideal position) do not trouble it. Ours (the thesis hands its QPs to a QP
 /// package). Falls back to solve_qp on the original program when it does not converge.
