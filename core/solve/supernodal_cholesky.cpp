@@ -53,6 +53,7 @@ void SupernodalCholesky::analyze(const Sparse& lower) {
   for (int j = 0; j < n_; ++j)
     if (parent[j] >= 0) kids[parent[j]].push_back(j);
   std::vector<int> count(n_, 0), mark(n_, -1);
+  structural_nonzeros_ = 0;
   std::vector<std::vector<int>> structure(n_);
   for (int j = 0; j < n_; ++j) {
     std::vector<int>& s = structure[j];
@@ -65,18 +66,49 @@ void SupernodalCholesky::analyze(const Sparse& lower) {
       for (int r : structure[c]) add(r);
     }
     count[j] = static_cast<int>(s.size());
-    std::sort(s.begin(), s.end());
+    structural_nonzeros_ += count[j];
   }
   // Fundamental supernodes: j joins j - 1's when j is its parent and their structures
   // nest exactly.
+  std::vector<int> fundamental(1, 0);
+  for (int j = 1; j < n_; ++j)
+    if (!(parent[j - 1] == j && count[j - 1] == count[j] + 1)) fundamental.push_back(j);
+  const int nf = static_cast<int>(fundamental.size());
+  fundamental.push_back(n_);
+  // Relaxed supernodes: a chain of fundamental ones merges into its parent when that is
+  // the next one and the explicit zeros stay few (CHOLMOD's default thresholds).
   start_.assign(1, 0);
-  std::vector<int> super_of(n_, 0);
-  for (int j = 1; j < n_; ++j) {
-    if (!(parent[j - 1] == j && count[j - 1] == count[j] + 1)) start_.push_back(j);
-    super_of[j] = static_cast<int>(start_.size()) - 1;
+  std::vector<int> top_of;  // per merged supernode: its last fundamental one
+  {
+    long long zeros = 0;
+    int first = 0;
+    for (int f = 0; f < nf; ++f) {
+      const int last = fundamental[f + 1] - 1;
+      const long long width = fundamental[f + 1] - fundamental[first];
+      const long long rows = width + (count[fundamental[f]] - (fundamental[f + 1] - fundamental[f]));
+      bool merge = false;
+      if (f + 1 < nf && parent[last] == fundamental[f + 1]) {
+        const long long next_rows = count[fundamental[f + 1]];
+        const long long added = width * (width + next_rows - rows);
+        const long long w2 = width + fundamental[f + 2] - fundamental[f + 1];
+        const long long entries = width * (width + next_rows) - width * (width - 1) / 2 +
+                                  (fundamental[f + 2] - fundamental[f + 1]) * next_rows;
+        const double z = static_cast<double>(zeros + added) / static_cast<double>(entries);
+        merge = w2 <= 4 || (w2 <= 16 && z < 0.8) || (w2 <= 48 && z < 0.1);
+        if (merge) zeros += added;
+      }
+      if (!merge) {
+        top_of.push_back(f);
+        start_.push_back(fundamental[f + 1]);
+        first = f + 1;
+        zeros = 0;
+      }
+    }
   }
-  const int ns = static_cast<int>(start_.size());
-  start_.push_back(n_);
+  const int ns = static_cast<int>(start_.size()) - 1;
+  std::vector<int> super_of(n_, 0);
+  for (int s = 0; s < ns; ++s)
+    for (int j = start_[s]; j < start_[s + 1]; ++j) super_of[j] = s;
   parent_.assign(ns, -1);
   children_.assign(ns, {});
   rows_begin_.assign(1, 0);
@@ -85,13 +117,18 @@ void SupernodalCholesky::analyze(const Sparse& lower) {
   for (int s = 0; s < ns; ++s) {
     const int last = start_[s + 1] - 1;
     if (parent[last] >= 0) parent_[s] = super_of[parent[last]], children_[parent_[s]].push_back(s);
-    const std::vector<int>& r = structure[start_[s]];
-    rows_.insert(rows_.end(), r.begin(), r.end());
+    for (int j = start_[s]; j <= last; ++j) rows_.push_back(j);
+    const int f = top_of[s];
+    // The rows below the supernode: the top fundamental supernode's first column's
+    // structure without that supernode's own columns.
+    std::vector<int>& r = structure[fundamental[f]];
+    std::sort(r.begin(), r.end());
+    rows_.insert(rows_.end(), r.begin() + (fundamental[f + 1] - fundamental[f]), r.end());
     rows_begin_.push_back(static_cast<int>(rows_.size()));
-    panel_begin_.push_back(panel_begin_.back() +
-                           static_cast<long long>(r.size()) * (start_[s + 1] - start_[s]));
+    panel_begin_.push_back(panel_begin_.back() + static_cast<long long>(rows_begin_[s + 1] - rows_begin_[s]) *
+                                                     (start_[s + 1] - start_[s]));
   }
-  panels_.assign(static_cast<std::size_t>(panel_begin_.back()), 0.0);
+  panels_.resize(panel_begin_.back());
   // Postorder of the supernodes: each one's children's updates are then on top of a stack.
   order_.clear();
   std::vector<std::pair<int, std::size_t>> path;
@@ -122,8 +159,8 @@ void SupernodalCholesky::analyze(const Sparse& lower) {
     if (parent_[s] >= 0) top += (m - w) * (m - w);
     peak = std::max(peak, top);
   }
-  stack_.assign(peak, 0.0);
-  front_.assign(front, 0.0);
+  stack_.resize(static_cast<Eigen::Index>(peak));
+  front_.resize(static_cast<Eigen::Index>(front));
 }
 
 bool SupernodalCholesky::factorize(const Sparse& lower) {

@@ -10,12 +10,13 @@
 namespace sketchlift::solve {
 
 /// L L' of a symmetric positive definite sparse matrix given by its lower triangle. The
-/// columns are ordered by approximate minimum degree (Eigen's AMD), the elimination tree's
-/// chains of columns with nested structure (fundamental supernodes) are factored as dense
-/// fronts: a dense Cholesky of the supernode's diagonal block, a triangular solve for the
-/// rows below it and a symmetric rank update passed on to the parent (extend-add). The
-/// arithmetic is that of a column-by-column sparse Cholesky (the same fill and flops), done
-/// in dense blocks. Ours (the thesis hands its QPs to a QP package).
+/// columns are ordered by approximate minimum degree (Eigen's AMD); the elimination tree's
+/// chains of columns with nested structure (fundamental supernodes) are merged into their
+/// parent while the explicit zeros stay few (relaxed supernodes, CHOLMOD's thresholds:
+/// up to 4 columns always, 16 below 80% zeros, 48 below 10%), and each supernode is
+/// factored as a dense front: a dense Cholesky of its diagonal block, a triangular solve
+/// for the rows below it and a symmetric rank update passed on to the parent
+/// (extend-add). Ours (the thesis hands its QPs to a QP package).
 class SupernodalCholesky {
  public:
   /// Orders the columns of `lower` (square, column-major, lower triangle with the diagonal)
@@ -28,10 +29,15 @@ class SupernodalCholesky {
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
 
   int supernodes() const { return static_cast<int>(start_.size()) - 1; }
-  long long factor_nonzeros() const;  ///< entries of L's lower triangle, diagonal included
+  /// Entries of L's lower triangle (diagonal included) as stored: the structural nonzeros
+  /// plus the explicit zeros of merged supernodes.
+  long long factor_nonzeros() const;
+  /// Entries of L's lower triangle that the elimination can make nonzero (its structure).
+  long long structural_nonzeros() const { return structural_nonzeros_; }
 
  private:
   int n_ = 0;
+  long long structural_nonzeros_ = 0;
   std::vector<int> perm_;        ///< perm_[i]: position of column i of A in the ordering
   std::vector<int> source_;      ///< per entry of the permuted lower triangle: A's value index
   Eigen::SparseMatrix<double> permuted_;  ///< P A P', lower triangle
@@ -40,11 +46,11 @@ class SupernodalCholesky {
   std::vector<int> rows_begin_;  ///< supernode s: rows_[rows_begin_[s] .. rows_begin_[s + 1])
   std::vector<int> rows_;        ///< sorted; the supernode's own columns come first
   std::vector<long long> panel_begin_;  ///< dense column-major |rows| x width panel of L
-  std::vector<double> panels_;
+  Eigen::VectorXd panels_;
   std::vector<std::vector<int>> children_;
   std::vector<int> order_;                 ///< supernodes in postorder
   std::vector<std::size_t> update_offset_; ///< where each supernode's update lies on stack_
-  std::vector<double> stack_, front_;      ///< workspaces of factorize()
+  Eigen::VectorXd stack_, front_;          ///< workspaces of factorize()
 };
 
 }  // namespace sketchlift::solve

@@ -53,7 +53,8 @@ TEST(SupernodalCholesky, SolvesATridiagonalSystemExactly) {
   c.analyze(a);
   ASSERT_TRUE(c.factorize(a));
   EXPECT_LT((c.solve(b) - x).lpNorm<Eigen::Infinity>(), 1e-10);
-  EXPECT_EQ(c.factor_nonzeros(), 2 * n - 1);  // a path has no fill
+  EXPECT_EQ(c.structural_nonzeros(), 2 * n - 1);  // a path has no fill
+  EXPECT_GE(c.factor_nonzeros(), c.structural_nonzeros());  // merged supernodes store zeros
 }
 
 TEST(SupernodalCholesky, MatchesDenseCholeskyAndSimplicialFillOnACylinder) {
@@ -68,10 +69,13 @@ TEST(SupernodalCholesky, MatchesDenseCholeskyAndSimplicialFillOnACylinder) {
   for (Eigen::Index i = 0; i < b.size(); ++i) b[i] = u(rng);
   const Eigen::VectorXd expected = dense.llt().solve(b);
   EXPECT_LT((c.solve(b) - expected).lpNorm<Eigen::Infinity>(), 1e-9 * expected.lpNorm<Eigen::Infinity>());
-  // The same ordering (AMD) gives the same structure of L as Eigen's simplicial Cholesky.
+  // The same ordering (AMD) gives the same structure of L as Eigen's simplicial Cholesky;
+  // relaxed supernodes add explicit zeros, at most 80% of a supernode of up to 16 columns.
   Eigen::SimplicialLLT<Sparse, Eigen::Lower, Eigen::AMDOrdering<int>> simplicial(a);
-  EXPECT_EQ(c.factor_nonzeros(), simplicial.matrixL().nestedExpression().nonZeros());
-  EXPECT_LT(c.supernodes(), a.rows());  // some columns were grouped
+  EXPECT_EQ(c.structural_nonzeros(), simplicial.matrixL().nestedExpression().nonZeros());
+  EXPECT_GE(c.factor_nonzeros(), c.structural_nonzeros());
+  EXPECT_LT(c.factor_nonzeros(), 5 * c.structural_nonzeros());
+  EXPECT_LT(c.supernodes(), a.rows() / 2);  // columns were grouped
 }
 
 TEST(SupernodalCholesky, RefactorsNewValuesOnTheAnalysedPattern) {
