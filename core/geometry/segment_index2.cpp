@@ -90,53 +90,10 @@ PolylineHit SegmentIndex2::hit_on(const SegmentRef& ref, double u, double t) con
   return {ref.polyline, ref.segment, arc[static_cast<std::size_t>(ref.segment)] + u * seg_len, t, a + u * (b - a)};
 }
 
-std::vector<PolylineHit> SegmentIndex2::ray_hits(const Vec2& o, const Vec2& d, double max_t) const {
-  std::vector<PolylineHit> hits;
-  if (!(max_t > 0)) return hits;
-  // Clip the ray to the grid's box (slabs), then march it in half-cell steps, testing the
-  // segments of the cells around each step once.
-  const Vec2 lo = origin_, hi = origin_ + Vec2(nx_ * cell_, ny_ * cell_);
-  double t0 = 0.0, t1 = max_t;
-  for (int axis = 0; axis < 2; ++axis) {
-    if (std::abs(d[axis]) < 1e-300) {
-      if (o[axis] < lo[axis] || o[axis] > hi[axis]) return hits;
-      continue;
-    }
-    double a = (lo[axis] - o[axis]) / d[axis], b = (hi[axis] - o[axis]) / d[axis];
-    if (a > b) std::swap(a, b);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
-  }
-  if (t0 > t1) return hits;
-  std::set<std::pair<int, int>> seen;
-  const double step = cell_ * 0.5;
-  int last_i0 = -1, last_j0 = -1;
-  for (double t = t0;; t = std::min(t + step, t1)) {
-    const Vec2 p = o + t * d;
-    int i0, j0, i1, j1;
-    cell_range(p - Vec2::Constant(step), p + Vec2::Constant(step), i0, j0, i1, j1);
-    if (i0 != last_i0 || j0 != last_j0) {
-      last_i0 = i0;
-      last_j0 = j0;
-      for (int cj = j0; cj <= j1; ++cj)
-        for (int ci = i0; ci <= i1; ++ci)
-          for (const SegmentRef& ref : cells_[static_cast<std::size_t>(cj) * nx_ + ci]) {
-            if (!seen.insert({ref.polyline, ref.segment}).second) continue;
-            if (auto h = ray_segment(o, d, seg_a(ref), seg_b(ref)); h && h->t <= max_t)
-              hits.push_back(hit_on(ref, h->u, h->t));
-          }
-    }
-    if (t >= t1) break;
-  }
-  std::sort(hits.begin(), hits.end(), [](const PolylineHit& a, const PolylineHit& b) {
-    return std::tie(a.t, a.polyline, a.segment) < std::tie(b.t, b.polyline, b.segment);
-  });
-  return hits;
-}
-
-bool SegmentIndex2::ray_crosses(const Vec2& o, const Vec2& d, double max_t) const {
-  // ray_hits' clipping and march; a segment met in several cells is tested again (harmless).
+template <class Visit>
+bool SegmentIndex2::march_ray(const Vec2& o, const Vec2& d, double max_t, Visit&& visit) const {
   if (!(max_t > 0)) return false;
+  // Clip the ray to the grid's box (slabs), then march it in half-cell steps.
   const Vec2 lo = origin_, hi = origin_ + Vec2(nx_ * cell_, ny_ * cell_);
   double t0 = 0.0, t1 = max_t;
   for (int axis = 0; axis < 2; ++axis) {
@@ -162,11 +119,32 @@ bool SegmentIndex2::ray_crosses(const Vec2& o, const Vec2& d, double max_t) cons
       for (int cj = j0; cj <= j1; ++cj)
         for (int ci = i0; ci <= i1; ++ci)
           for (const SegmentRef& ref : cells_[static_cast<std::size_t>(cj) * nx_ + ci])
-            if (auto h = ray_segment(o, d, seg_a(ref), seg_b(ref)); h && h->t <= max_t) return true;
+            if (visit(ref)) return true;
     }
     if (t >= t1) break;
   }
   return false;
+}
+
+std::vector<PolylineHit> SegmentIndex2::ray_hits(const Vec2& o, const Vec2& d, double max_t) const {
+  std::vector<PolylineHit> hits;
+  std::set<std::pair<int, int>> seen;
+  march_ray(o, d, max_t, [&](const SegmentRef& ref) {
+    if (!seen.insert({ref.polyline, ref.segment}).second) return false;
+    if (auto h = ray_segment(o, d, seg_a(ref), seg_b(ref)); h && h->t <= max_t) hits.push_back(hit_on(ref, h->u, h->t));
+    return false;
+  });
+  std::sort(hits.begin(), hits.end(), [](const PolylineHit& a, const PolylineHit& b) {
+    return std::tie(a.t, a.polyline, a.segment) < std::tie(b.t, b.polyline, b.segment);
+  });
+  return hits;
+}
+
+bool SegmentIndex2::ray_crosses(const Vec2& o, const Vec2& d, double max_t) const {
+  return march_ray(o, d, max_t, [&](const SegmentRef& ref) {
+    const auto h = ray_segment(o, d, seg_a(ref), seg_b(ref));
+    return h && h->t <= max_t;
+  });
 }
 
 std::vector<PolylineHit> SegmentIndex2::within(const Vec2& p, double radius) const {

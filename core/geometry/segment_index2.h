@@ -48,6 +48,11 @@ class SegmentIndex2 {
  private:
   void cell_range(const Vec2& lo, const Vec2& hi, int& i0, int& j0, int& i1, int& j1) const;
   PolylineHit hit_on(const SegmentRef& ref, double u, double t) const;
+  /// Marches the ray o + t d, 0 <= t <= max_t, through the grid and calls visit(ref) for the
+  /// segments of the cells around it (a segment may be visited more than once); stops and
+  /// returns true as soon as visit returns true.
+  template <class Visit>
+  bool march_ray(const Vec2& o, const Vec2& d, double max_t, Visit&& visit) const;
   Vec2 seg_a(const SegmentRef& r) const;
   Vec2 seg_b(const SegmentRef& r) const;
 

@@ -81,7 +81,8 @@ TEST(SegmentIndex2, RayHitsEveryCrossedStrokeInOrder) {
   EXPECT_EQ(index.ray_hits({-1000, 0}, {1, 0}, 2000).size(), 10u);
 }
 
-TEST(SegmentIndex2, NearestMatchesBruteForce) {
+/// Twenty open circles of 50 segments, growing and moving along a diagonal.
+std::vector<Polyline2> twenty_circles() {
   std::vector<Polyline2> lines;
   for (int k = 0; k < 20; ++k) {
     Polyline2 l;
@@ -91,6 +92,11 @@ TEST(SegmentIndex2, NearestMatchesBruteForce) {
     }
     lines.push_back(l);
   }
+  return lines;
+}
+
+TEST(SegmentIndex2, NearestMatchesBruteForce) {
+  const std::vector<Polyline2> lines = twenty_circles();
   const SegmentIndex2 index(lines, std::vector<bool>(lines.size(), false));
   for (int q = 0; q < 50; ++q) {
     const Vec2 p(q * 1.3 - 5, std::sin(q) * 5 + 8);
@@ -106,15 +112,7 @@ TEST(SegmentIndex2, NearestMatchesBruteForce) {
 TEST(SegmentIndex2, RayCrossesExactlyWhenRayHitsFindsAHit) {
   // Twenty circles of 50 segments; 2000 rays of every direction and length, some starting
   // outside the grid: ray_crosses answers !ray_hits(...).empty() every time.
-  std::vector<Polyline2> lines;
-  for (int k = 0; k < 20; ++k) {
-    Polyline2 l;
-    for (int i = 0; i <= 50; ++i) {
-      const double a = 2 * std::numbers::pi * i / 50;
-      l.push_back(Vec2(k * 3.0, k * 1.0) + (1 + 0.1 * k) * Vec2(std::cos(a), std::sin(a)));
-    }
-    lines.push_back(l);
-  }
+  const std::vector<Polyline2> lines = twenty_circles();
   const SegmentIndex2 index(lines, std::vector<bool>(lines.size(), false));
   int crossing = 0;
   for (int q = 0; q < 2000; ++q) {

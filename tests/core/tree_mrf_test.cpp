@@ -53,6 +53,19 @@ double brute_force(const TreeMrf& mrf, std::vector<int>& labels, int i) {
   return best;
 }
 
+/// The dynamic program's minimum equals brute force's, and its labelling has that energy.
+void expect_dp_equals_brute_force(const TreeMrf& mrf, int trial) {
+  std::vector<int> labels(mrf.parent.size(), 0);
+  const double expected = brute_force(mrf, labels, 0);
+  const MrfSolution s = solve_tree_mrf(mrf);
+  if (std::isinf(expected)) {
+    EXPECT_TRUE(std::isinf(s.energy)) << "trial " << trial;
+    return;
+  }
+  EXPECT_NEAR(s.energy, expected, 1e-12) << "trial " << trial;
+  EXPECT_NEAR(mrf_energy(mrf, s.labels), s.energy, 1e-12) << "trial " << trial;
+}
+
 /// A random MRF whose triplet costs are AngleTriplets data (random directions, contours
 /// among 3, bind angles), with `ternary` the same costs through AngleTriplets::operator().
 /// K labels per node, 10% of the pairwise costs infinite.
@@ -95,15 +108,7 @@ TEST(TreeMrf, AngleTripletDataEqualsBruteForceOnSmallTrees) {
   for (int trial = 0; trial < 100; ++trial) {
     const int n = 2 + trial % 5;
     const TreeMrf mrf = random_angle_mrf(rng, n, 3);
-    std::vector<int> labels(n, 0);
-    const double expected = brute_force(mrf, labels, 0);
-    const MrfSolution s = solve_tree_mrf(mrf);
-    if (std::isinf(expected)) {
-      EXPECT_TRUE(std::isinf(s.energy)) << "trial " << trial;
-      continue;
-    }
-    EXPECT_NEAR(s.energy, expected, 1e-12) << "trial " << trial;
-    EXPECT_NEAR(mrf_energy(mrf, s.labels), s.energy, 1e-12) << "trial " << trial;
+    expect_dp_equals_brute_force(mrf, trial);
   }
 }
 
@@ -160,15 +165,7 @@ TEST(TreeMrf, DynamicProgramEqualsBruteForceOnSmallTrees) {
   for (int trial = 0; trial < 200; ++trial) {
     const int n = 2 + trial % 6;
     const TreeMrf mrf = random_mrf(rng, n);
-    std::vector<int> labels(n, 0);
-    const double expected = brute_force(mrf, labels, 0);
-    const MrfSolution s = solve_tree_mrf(mrf);
-    if (std::isinf(expected)) {
-      EXPECT_TRUE(std::isinf(s.energy)) << "trial " << trial;
-      continue;
-    }
-    EXPECT_NEAR(s.energy, expected, 1e-12) << "trial " << trial;
-    EXPECT_NEAR(mrf_energy(mrf, s.labels), s.energy, 1e-12) << "trial " << trial;
+    expect_dp_equals_brute_force(mrf, trial);
   }
 }
 
