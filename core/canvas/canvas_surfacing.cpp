@@ -221,11 +221,13 @@ double violation(const RangeConstraint& c, const Eigen::VectorXd& x) {
   return std::max(c.lower - v, v - c.upper);
 }
 
-/// The QP with every range constraint, by constraint generation: solve with the working
-/// set (first none), add every range the answer violates or nearly reaches, repeat.
-/// The answer of a relaxation that satisfies all the left-out constraints is optimal for
-/// the full program, so the result is the full program's optimum; only the binding ranges
-/// ever reach the interior-point solver. Ours (the thesis hands all of them to its QP package).
+/// The QP with the range constraints, by constraint generation: solve with the working
+/// set (first none), add every range the answer violates or nearly reaches, repeat, for at
+/// most `o.range_rounds` rounds after the first solve. When an answer satisfies every
+/// left-out range it is the full program's optimum; when the rounds run out first, the
+/// ranges it still violates are reported (SurfacedRings::max_range_violation). Only the
+/// binding ranges ever reach the interior-point solver. Ours (the thesis hands all of them
+/// to its QP package).
 solve::QpSolution solve_with_ranges(const solve::QpBuilder& base, const std::vector<RangeConstraint>& ranges,
                                     const Eigen::VectorXd& initial, const SurfacingOptions& o,
                                     const Deadline* deadline, SurfacedRings& out) {
