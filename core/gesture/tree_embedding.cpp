@@ -90,29 +90,16 @@ TreeMrf matching_mrf(const EmbeddingInput& input, const Deadline* deadline) {
     const int p = s.node_parent[i];
     if (p >= 0 && s.node_parent[p] >= 0) angles->bind[i] = bind_angle(s, s.node_parent[p], p, i);
   }
-  const std::vector<NodeCandidates>* cands = input.candidates;
   const std::vector<int> parent = s.node_parent;
-  const CostOptions options = input.costs.options;
+  const CostOptions& options = input.costs.options;
   angles->contour.resize(n);
   for (int i = 0; i < n; ++i)
     for (const Candidate& c : cand[i].list) angles->contour[i].push_back(c.contour);
   angles->sigma_shared = options.angle_sigma_shared;
   angles->sigma_other = options.angle_sigma_other;
   mrf.angles = angles;
-  // The plain form (mrf_energy, and the dynamic program without `angles`).
-  mrf.ternary = [angles, cands, parent, options](int i, int ag, int ap, int a) {
-    const int p = parent[i];
-    // Direction p -> g is the reverse of g -> p.
-    const double to_parent = angles->direction[p](ag, ap) + M_PI;
-    const double to_child = angles->direction[i](ap, a);
-    // Both in [-pi, 2 pi]: their difference is within 3 pi of 0.
-    double gamma = std::abs(to_parent - to_child);
-    if (gamma > 2 * M_PI) gamma -= 2 * M_PI;
-    if (gamma > M_PI) gamma = 2 * M_PI - gamma;
-    const bool shared = shares_contour((*cands)[parent[p]].list[ag], (*cands)[p].list[ap],
-                                       (*cands)[i].list[a]);
-    return angle_cost(gamma, angles->bind[i], shared, options);
-  };
+  // The same costs as a function, for mrf_energy.
+  mrf.ternary = [angles, parent](int i, int ag, int ap, int a) { return (*angles)(parent, i, ag, ap, a); };
   return mrf;
 }
 

@@ -68,20 +68,27 @@ void scan(const std::vector<Entry>& entries, const Cost& cost, double& best, int
   }
 }
 
-/// AngleTriplets' cost between a fixed bone direction (`query`) and the entry's: the same
-/// arithmetic as AngleTriplets::operator() (|a - b| is exact either way round).
+/// C_n's cost of the bend between the bone directions `u` and `v` (atan2 angles, or such an
+/// angle + pi; either order gives the same number, |u - v| being exact): the angle gamma in
+/// [0, pi] between them against the preferred `bind`, with width `sigma`.
+double bend_cost(double u, double v, double bind, double sigma) {
+  // Both in [-pi, 2 pi]: their difference is within 3 pi of 0.
+  double gamma = std::abs(u - v);
+  if (gamma > 2 * M_PI) gamma -= 2 * M_PI;
+  if (gamma > M_PI) gamma = 2 * M_PI - gamma;
+  const double d = gamma - bind;
+  return 1.0 - std::exp(-d * d / (2 * sigma * sigma));
+}
+
+/// AngleTriplets' cost between a fixed bone direction (`query`) and the entry's, by the
+/// same bend_cost as AngleTriplets::operator().
 struct AngleCost {
   double query = 0.0;
   int mid = -1;         ///< contour of the middle joint's label
   bool shared = false;  ///< the fixed outer joint's contour equals mid (>= 0)
   double bind = 0.0, sigma_shared = 0.0, sigma_other = 0.0;
   double operator()(const Entry& en) const {
-    double gamma = std::abs(query - en.angle);
-    if (gamma > 2 * M_PI) gamma -= 2 * M_PI;
-    if (gamma > M_PI) gamma = 2 * M_PI - gamma;
-    const double s = shared && en.contour == mid ? sigma_shared : sigma_other;
-    const double d = gamma - bind;
-    return 1.0 - std::exp(-d * d / (2 * s * s));
+    return bend_cost(query, en.angle, bind, shared && en.contour == mid ? sigma_shared : sigma_other);
   }
 };
 
@@ -304,15 +311,9 @@ double AngleTriplets::operator()(const std::vector<int>& parent, int i, int ag, 
   // Direction p -> g is the reverse of g -> p.
   const double to_parent = direction[p](ag, ap) + M_PI;
   const double to_child = direction[i](ap, a);
-  // Both in [-pi, 2 pi]: their difference is within 3 pi of 0.
-  double gamma = std::abs(to_parent - to_child);
-  if (gamma > 2 * M_PI) gamma -= 2 * M_PI;
-  if (gamma > M_PI) gamma = 2 * M_PI - gamma;
   const int c = contour[p][ap];
-  const double s = c >= 0 && contour[parent[p]][ag] == c && contour[i][a] == c ? sigma_shared
-                                                                                : sigma_other;
-  const double d = gamma - bind[i];
-  return 1.0 - std::exp(-d * d / (2 * s * s));
+  const bool shared = c >= 0 && contour[parent[p]][ag] == c && contour[i][a] == c;
+  return bend_cost(to_parent, to_child, bind[i], shared ? sigma_shared : sigma_other);
 }
 
 void MrfCache::begin_pass(const TreeMrf* mrf) {
