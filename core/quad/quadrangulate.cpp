@@ -394,6 +394,7 @@ struct Pipeline {
     std::array<Polyline3, 4> full;           ///< the side at input resolution
   };
   PatchSides patch_sides(size_t pi) const;
+  CoonsBoundary coons_boundary(const PatchSides& sides) const;
   void resample_unequal_sides(size_t pi, PatchSides& sides);
   void add_transition_patch(size_t pi, const PatchSides& sides, const TransitionMesh& t);
   void add_grid_patch(size_t pi, const PatchSides& sides);
@@ -402,6 +403,7 @@ struct Pipeline {
   bool drop_folded_cycles();
   void lay_out_and_mesh(bool even = false);
   bool any_odd_mismatch() const;
+  std::vector<int> face_cycles() const;
   std::vector<char> folded_cycles() const;
   void make_mismatches_even();
   void report_left_out_faces();
@@ -918,15 +920,20 @@ void Pipeline::add_transition_patch(size_t pi, const PatchSides& sides, const Tr
   transition_irregular[static_cast<size_t>(out.cycle)] += t.irregular_vertices;
 }
 
+/// The sides' mesh vertices and arc-length fractions as a Coons boundary.
+CoonsBoundary Pipeline::coons_boundary(const PatchSides& sides) const {
+  CoonsBoundary cb;
+  for (size_t side = 0; side < 4; ++side) {
+    for (int v : sides.ids[side]) cb.sides[side].push_back(result.mesh.vertices[static_cast<size_t>(v)]);
+    cb.params[side] = sides.par[side];
+  }
+  return cb;
+}
+
 /// Patch pi meshed as a Coons grid on its sides' samples.
 void Pipeline::add_grid_patch(size_t pi, const PatchSides& sides) {
   PolyMesh& mesh = result.mesh;
-  CoonsBoundary cb;
-  for (size_t side = 0; side < 4; ++side) {
-    for (int v : sides.ids[side]) cb.sides[side].push_back(mesh.vertices[static_cast<size_t>(v)]);
-    cb.params[side] = sides.par[side];
-  }
-  const CoonsGrid grid = coons_patch(cb);
+  const CoonsGrid grid = coons_patch(coons_boundary(sides));
   const int nu = grid.nu, nv = grid.nv;
   std::vector<int> gid(static_cast<size_t>((nu + 1) * (nv + 1)), -1);
   auto g = [&](int i, int j) -> int& { return gid[static_cast<size_t>(j * (nu + 1) + i)]; };
@@ -966,12 +973,7 @@ void Pipeline::mesh_patch(size_t pi) {
   PatchSides sides = patch_sides(pi);
   const bool unequal_u = violated[2 * pi] != 0, unequal_v = violated[2 * pi + 1] != 0;
   if (unequal_u != unequal_v && options.transition_patches) {
-    CoonsBoundary cb;
-    for (size_t side = 0; side < 4; ++side) {
-      for (int v : sides.ids[side]) cb.sides[side].push_back(result.mesh.vertices[static_cast<size_t>(v)]);
-      cb.params[side] = sides.par[side];
-    }
-    if (const std::optional<TransitionMesh> t = transition_patch(cb)) {
+    if (const std::optional<TransitionMesh> t = transition_patch(coons_boundary(sides))) {
       add_transition_patch(pi, sides, *t);
       return;
     }
@@ -984,13 +986,8 @@ void Pipeline::tidy_mesh() {
   PolyMesh& mesh = result.mesh;
   // Slightly folded quads (a dart at a patch corner of a coarse grid) are repaired by
   // smoothing the free vertices near them; vertices on input curves stay where they are.
-  {
-    std::vector<int> face_cycle(mesh.faces.size(), -1);
-    for (const Patch& p : result.patches)
-      std::fill_n(face_cycle.begin() + p.first_face, p.face_count, p.cycle);
-    on_curve.resize(mesh.vertices.size(), 0);
-    untangle_folds(mesh, on_curve, face_cycle);
-  }
+  on_curve.resize(mesh.vertices.size(), 0);
+  untangle_folds(mesh, on_curve, face_cycles());
 
   // Drop vertices no face uses (span samples replaced by a resampled side), keeping order.
   const bool skipped_any = std::any_of(unsurfaced.begin(), unsurfaced.end(), [](const auto& u) { return u.has_value(); });
@@ -998,11 +995,16 @@ void Pipeline::tidy_mesh() {
     drop_cycles(result, segment_vertices, std::vector<char>(static_cast<size_t>(n_cycles), 0));
 }
 
+/// Per mesh face: the cycle of the patch it belongs to, or -1.
+std::vector<int> Pipeline::face_cycles() const {
+  std::vector<int> out(result.mesh.faces.size(), -1);
+  for (const Patch& p : result.patches) std::fill_n(out.begin() + p.first_face, p.face_count, p.cycle);
+  return out;
+}
+
 /// Per cycle: whether some of its quads fold (core/mesh/quad_quality.h).
 std::vector<char> Pipeline::folded_cycles() const {
-  std::vector<int> face_cycle(result.mesh.faces.size(), -1);
-  for (const Patch& p : result.patches)
-    std::fill_n(face_cycle.begin() + p.first_face, p.face_count, p.cycle);
+  const std::vector<int> face_cycle = face_cycles();
   const std::vector<char> folded_face = folded_faces(result.mesh, face_cycle);
   std::vector<char> folded(static_cast<size_t>(n_cycles), 0);
   for (size_t f = 0; f < folded_face.size(); ++f)
