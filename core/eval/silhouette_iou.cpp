@@ -47,6 +47,27 @@ Mask rasterize_silhouette(const TriangleMesh& mesh, const contour::OrthoView& vi
   return m;
 }
 
+SilhouetteFrame silhouette_frame(const TriangleMesh& a, const TriangleMesh& b,
+                                 const contour::ViewAngles& angles, int resolution) {
+  SilhouetteFrame f;
+  f.view.rotation = contour::view_rotation(angles);
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const TriangleMesh* m : {&a, &b})
+    for (const Vec3& v : m->vertices) {
+      const Vec3 q = f.view.rotation * v;
+      if (!q.allFinite()) throw InvalidInput("/mesh", "mesh vertices must be finite");
+      lo = lo.cwiseMin(q.head<2>());
+      hi = hi.cwiseMax(q.head<2>());
+    }
+  const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
+  const int margin = 2;
+  f.view.scale = (resolution - 2 * margin) / extent;
+  f.view.offset = Vec3(margin - f.view.scale * lo.x(), margin - f.view.scale * lo.y(), 0.0);
+  f.width = static_cast<int>(std::ceil(f.view.scale * (hi.x() - lo.x()))) + 2 * margin;
+  f.height = static_cast<int>(std::ceil(f.view.scale * (hi.y() - lo.y()))) + 2 * margin;
+  return f;
+}
+
 SilhouetteIoU silhouette_iou(const TriangleMesh& a, const TriangleMesh& b,
                              const SilhouetteOptions& options) {
   if (a.triangles.empty() || b.triangles.empty())
@@ -58,22 +79,9 @@ SilhouetteIoU silhouette_iou(const TriangleMesh& a, const TriangleMesh& b,
   SilhouetteIoU out;
   out.min = 1.0;
   for (const auto& angles : views) {
-    contour::OrthoView view;
-    view.rotation = contour::view_rotation(angles);
-    Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for (const TriangleMesh* m : {&a, &b})
-      for (const Vec3& v : m->vertices) {
-        const Vec3 q = view.rotation * v;
-        if (!q.allFinite()) throw InvalidInput("/mesh", "mesh vertices must be finite");
-        lo = lo.cwiseMin(q.head<2>());
-        hi = hi.cwiseMax(q.head<2>());
-      }
-    const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
-    const int margin = 2;
-    view.scale = (options.resolution - 2 * margin) / extent;
-    view.offset = Vec3(margin - view.scale * lo.x(), margin - view.scale * lo.y(), 0.0);
-    const int w = static_cast<int>(std::ceil(view.scale * (hi.x() - lo.x()))) + 2 * margin;
-    const int h = static_cast<int>(std::ceil(view.scale * (hi.y() - lo.y()))) + 2 * margin;
+    const SilhouetteFrame frame = silhouette_frame(a, b, angles, options.resolution);
+    const contour::OrthoView& view = frame.view;
+    const int w = frame.width, h = frame.height;
     const Mask ma = rasterize_silhouette(a, view, w, h);
     const Mask mb = rasterize_silhouette(b, view, w, h);
     size_t inter = 0, uni = 0;

@@ -32,6 +32,16 @@ struct Mask {
 Mask rasterize_silhouette(const TriangleMesh& mesh, const contour::OrthoView& view, int width,
                           int height);
 
+/// The drawing frame of one view shared by two meshes: one scale and offset fitted to the
+/// union of their projections, `resolution` pixels along its longer side plus a 2-pixel
+/// margin. Throws InvalidInput for non-finite vertices.
+struct SilhouetteFrame {
+  contour::OrthoView view;
+  int width = 0, height = 0;
+};
+SilhouetteFrame silhouette_frame(const TriangleMesh& a, const TriangleMesh& b,
+                                 const contour::ViewAngles& angles, int resolution);
+
 struct SilhouetteIoU {
   double mean = 0.0;            ///< mean over the views
   double min = 0.0;             ///< worst view
