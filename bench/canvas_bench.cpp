@@ -7,11 +7,17 @@
 // diagonal); beside a baseline of constant-radius capsules around the bones. Counters also
 // give the time of each stage (ms) and the process's peak resident memory (MB). The
 // CanvasSymmetric rows ask for options.symmetric with the left and right limbs paired.
+// CANVAS_BENCH_PARTS=<file> appends, per case and view, the IoU and what it would be if one
+// part group (head, torso, arms, legs, feet; core/rig/joint_roles.h) had no error
+// (eval::silhouette_errors: the true mesh's triangles by their heaviest joint, the canvas'
+// by its bone's parent joint).
 // Run: build/bench/canvas_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "api/contour_render.h"
@@ -19,6 +25,7 @@
 #include "bench/shared_rigs.h"
 #include "core/canvas/build_canvas.h"
 #include "core/eval/mesh_distance.h"
+#include "core/eval/silhouette_errors.h"
 #include "core/eval/silhouette_iou.h"
 #include "core/rig/joint_roles.h"
 #include "core/rig/pose_library.h"
@@ -130,6 +137,52 @@ std::vector<std::pair<int, int>> limb_pairs(const rig::JointRoles& r, const canv
   return out;
 }
 
+/// Per rig joint: its part group (0 head, 1 torso, 2 arms, 3 legs, 4 feet).
+std::vector<int> part_groups(const rig::Rig& rig, const rig::JointRoles& r) {
+  std::vector<int> g(rig.joints.size(), 1);
+  for (int j : r.neck) g[j] = 0;
+  for (const rig::Limb* arm : {&r.left_arm, &r.right_arm})
+    for (int j : arm->joints) g[j] = 2;
+  for (const rig::Limb* leg : {&r.left_leg, &r.right_leg})
+    for (std::size_t k = 0; k < leg->joints.size(); ++k)
+      g[leg->joints[k]] = leg->end >= 0 && static_cast<int>(k) >= leg->end ? 4 : 3;
+  return g;
+}
+
+/// Appends the part report of one case to `path` (CANVAS_BENCH_PARTS).
+void report_parts(const std::string& path, const std::string& name, const rig::Rig& rig,
+                  const rig::JointRoles& roles, const canvas::Skeleton& s, const canvas::Canvas& c,
+                  const TriangleMesh& mine, const TriangleMesh& truth, const eval::SilhouetteOptions& so) {
+  const std::vector<int> group = part_groups(rig, roles);
+  std::vector<int> truth_labels;  // per vertex, then per triangle
+  for (const rig::SkinnedMesh& m : rig.meshes)
+    for (std::size_t v = 0; v < m.positions.size(); ++v) {
+      int best = 0;
+      for (int k = 1; k < 4; ++k)
+        if (m.weights[v][k] > m.weights[v][best]) best = k;
+      truth_labels.push_back(group[m.joints[v][best]]);
+    }
+  std::vector<int> tl, ml;
+  for (const auto& t : truth.triangles) tl.push_back(truth_labels[t[0]]);
+  for (const auto& t : mine.triangles) {
+    const std::string& joint = s.names[s.bones[c.mesh.bone[t[0]]].parent];
+    int g = 1;
+    for (std::size_t j = 0; j < rig.joints.size(); ++j)
+      if (rig.joints[j].name == joint) g = group[j];
+    ml.push_back(g);
+  }
+  const std::vector<eval::SilhouetteErrors> e = eval::silhouette_errors(mine, ml, truth, tl, 5, so);
+  std::FILE* out = std::fopen(path.c_str(), "a");
+  if (!out) return;
+  for (std::size_t v = 0; v < e.size(); ++v) {
+    std::fprintf(out, "%-32s view %3.0f  IoU %.3f  without errors of: head %.3f torso %.3f arms %.3f legs %.3f feet %.3f\n",
+                 name.c_str(), so.views[v].yaw_deg, e[v].iou(), e[v].iou_without_errors_of({0}),
+                 e[v].iou_without_errors_of({1}), e[v].iou_without_errors_of({2}), e[v].iou_without_errors_of({3}),
+                 e[v].iou_without_errors_of({4}));
+  }
+  std::fclose(out);
+}
+
 void BM_Canvas(benchmark::State& state, const std::string& file, const std::string& pose_name, bool symmetric) {
   const rig::Rig rig = bench::shared_rig(file);
   const rig::JointRoles roles = rig::find_joint_roles(rig);
@@ -164,6 +217,9 @@ void BM_Canvas(benchmark::State& state, const std::string& file, const std::stri
     state.counters[names[v]] = iou.per_view[v];
     state.counters[base_names[v]] = base.per_view[v];
   }
+  if (const char* path = std::getenv("CANVAS_BENCH_PARTS"))
+    report_parts(path, (symmetric ? "CanvasSymmetric/" : "Canvas/") + file + "/" + pose_name, rig, roles,
+                 skeleton, c, mine, truth, so);
   state.counters["chamfer"] = eval::mesh_distance(mine, truth).chamfer;
   state.counters["capsule_chamfer"] = eval::mesh_distance(baseline, truth).chamfer;
   state.counters["seg_ms"] = c.times.segmentation_ms;
