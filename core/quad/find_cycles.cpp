@@ -657,9 +657,13 @@ std::vector<int> component_of(const Graph& g, int start, int id, std::vector<int
   return members;
 }
 
-/// Orients the normals of one component: grown from a seed along the shortest edges first,
-/// carried by parallel transport, then flipped as a whole to face outward (away from the
-/// component's centre; a flat component faces the axis its mean normal leans on most).
+/// Orients the normals of one component: grown from a seed by parallel transport, each step
+/// along the edge whose carried normal is most nearly parallel (either sign) to the normal
+/// estimated at its far end (ties: the shortest), then flipped as a whole to face outward
+/// (away from the component's centre; a flat component faces the axis its mean normal leans
+/// on most). A carried normal nearly perpendicular to the estimate (a straight edge into a
+/// crease junction, whose normal is a bisector) says little about its sign, so such nodes
+/// are reached through a more telling edge where there is one. Prim's order: O(E log E).
 void orient_component(Graph& g, const std::vector<int>& members, double diagonal) {
   int seed = -1;
   for (int v : members)
@@ -680,15 +684,21 @@ void orient_component(Graph& g, const std::vector<int>& members, double diagonal
     g.nodes[seed].has_normal = true;
   }
   std::vector<char> done(g.nodes.size(), 0);
-  using Item = std::tuple<double, int, int>;  // length, edge, from-node
+  // (-agreement, length, edge, from-node): the most confident step first, then the shortest.
+  using Item = std::tuple<double, double, int, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   auto push_edges = [&](int v) {
     done[v] = 1;
-    for (const auto& [ei, end] : g.incident[v]) queue.emplace(g.edges[ei].length, ei, v);
+    for (const auto& [ei, end] : g.incident[v]) {
+      const Edge& e = g.edges[ei];
+      const Node& to = g.nodes[end == 0 ? e.to : e.from];
+      const double agreement = to.has_normal ? std::abs(transport(e, end, g.nodes[v].normal).dot(to.normal)) : 1.0;
+      queue.emplace(-agreement, e.length, ei, v);
+    }
   };
   push_edges(seed);
   while (!queue.empty()) {
-    const auto [len, ei, from] = queue.top();
+    const auto [agreement, len, ei, from] = queue.top();
     queue.pop();
     const Edge& e = g.edges[ei];
     const int end = e.from == from ? 0 : 1;

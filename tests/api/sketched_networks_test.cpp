@@ -69,11 +69,11 @@ TEST_P(SketchedNetwork, QuadrangulatesWithValidQuads) {
 
 // Closed networks: every curve bounds two cycles, the mesh is watertight. The dress is a
 // closed network (top and hem discs split by one cross-section loop: 6 faces). Boat's
-// over-traced strokes are consolidated (59 faces); 2 are unsurfaced: a 25-curve face with no
-// valid layout and a small one whose quads fold (reported, never meshed with folded quads;
-// docs/design/quad_fallback.md). Iron's 34 faces include one of 11 curves whose quads fold:
-// it is left out and the rest laid out again without it, so its neighbours' sides stay equal
-// (no T-junction; the hole is its boundary). Spaceship's strokes that stop short are extended
+// over-traced strokes are consolidated (66 faces); 2 are unsurfaced, a small one whose quads
+// fold among them (reported, never meshed with folded quads; docs/design/quad_fallback.md).
+// A found face that folds is left out and the rest laid out again without it, so its
+// neighbours' sides stay equal (no T-junction; the hole is its boundary). Iron has 36 faces,
+// all surfaced. Spaceship's strokes that stop short are extended
 // onto their targets and its over-traced ones consolidated (51 faces); 6 of its faces have no
 // valid layout or fold, and are reported.
 INSTANTIATE_TEST_SUITE_P(Shared, SketchedNetwork,
@@ -81,8 +81,8 @@ INSTANTIATE_TEST_SUITE_P(Shared, SketchedNetwork,
                                            Expected{"torus", 16, 0, true, 0},
                                            Expected{"spherecylinder", 16, 0, true, 0},
                                            Expected{"dress", 6, 0, true, 0},
-                                           Expected{"iron", 34, 1, true, 0},
-                                           Expected{"boat", 59, 2, true, 0},
+                                           Expected{"iron", 36, 0, true, 0},
+                                           Expected{"boat", 66, 2, true, 0},
                                            Expected{"spaceship", 51, 6, true, 0},
                                            Expected{"sewing_machine", 34, 0, true, 0}),
                          [](const auto& info) { return std::string(info.param.name); });
@@ -97,7 +97,7 @@ TEST(SketchedNetworks, OverTracedStrokesAreConsolidated) {
     int min_runs;
     int thin, thin_unconsolidated;
   };
-  for (const Case& c : {Case{"car", 59, 4, 2, 8}, Case{"boat", 59, 4, 6, 27}, Case{"spaceship", 51, 9, 4, 14}}) {
+  for (const Case& c : {Case{"car", 59, 4, 2, 8}, Case{"boat", 66, 4, 6, 25}, Case{"spaceship", 51, 9, 4, 14}}) {
     const quad::CurveNetwork input = shared_network(c.name);
     const quad::CycleSearch s = quad::find_cycles(input, {}, Deadline(600));
     EXPECT_EQ(static_cast<int>(s.network.cycles.size()), c.cycles) << c.name;
@@ -224,15 +224,15 @@ TEST(SketchedNetworks, SpaceshipDoesNotDependOnTheSolversTimeBudget) {
   }
 }
 TEST(SketchedNetworks, ParallelLayoutEqualsSerialLayout) {
-  // Iron's 34 found cycles, one the layouter leaves out: laid out on one thread and on four,
+  // Boat's 66 found cycles, two the layouter leaves out: laid out on one thread and on four,
   // the answer is the same to the last bit.
-  const quad::CurveNetwork input = shared_network("iron");
+  const quad::CurveNetwork input = shared_network("boat");
   quad::QuadrangulateOptions serial, parallel;
   serial.layout_threads = 1;
   parallel.layout_threads = 4;
   const quad::Quadrangulation s = quad::quadrangulate(input, serial, Deadline(600));
   const quad::Quadrangulation p = quad::quadrangulate(input, parallel, Deadline(600));
-  EXPECT_EQ(s.unsurfaced_cycles - s.left_out_faces, 1);
+  EXPECT_EQ(s.unsurfaced_cycles - s.left_out_faces, 2);
   EXPECT_TRUE(p.mesh.vertices == s.mesh.vertices);
   EXPECT_TRUE(p.mesh.faces == s.mesh.faces);
   ASSERT_EQ(p.patches.size(), s.patches.size());

@@ -323,6 +323,61 @@ TEST(FindCycles, CubeWhoseCornerNormalsAreMisorientedStillGivesSixFaces) {
   for (int n : curve_uses(result.network)) EXPECT_EQ(n, 2);
 }
 
+/// A straight curve from a to b sampled every `spacing` (at least one segment).
+Curve line_spaced(const std::string& id, const Vec3& a, const Vec3& b, double spacing = 0.05) {
+  return line(id, a, b, std::max(1, static_cast<int>(std::lround((b - a).norm() / spacing))));
+}
+
+/// A deck with a cockpit sunk into it: the deck's outer square (4 x 4, z = 0) joined to the
+/// cockpit's rim (2 x 2) by four straight joints between the midpoints of their sides, four
+/// walls down to a floor at z = -depth, the floor split along x = 0 by a keel and the front
+/// wall (y = -1) by a stem (every joint, the keel and the stem end on T-junctions). 11
+/// faces: 4 deck pieces, 5 wall pieces, 2 floor halves; the outer square is the open border.
+CurveNetwork cockpit(double depth) {
+  CurveNetwork net;
+  const Vec3 down(0, 0, -depth);
+  auto add = [&](const std::string& id, const Vec3& a, const Vec3& b) { net.curves.push_back(line_spaced(id, a, b)); };
+  const Vec3 outer[4] = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
+  const Vec3 rim[4] = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  for (int k = 0; k < 4; ++k) {
+    const std::string n = std::to_string(k);
+    add("outer" + n, outer[k], outer[(k + 1) % 4]);
+    add("rim" + n, rim[k], rim[(k + 1) % 4]);
+    add("joint" + n, 0.5 * (rim[k] + rim[(k + 1) % 4]), 0.5 * (outer[k] + outer[(k + 1) % 4]));
+    add("post" + n, rim[k], rim[k] + down);
+    add("floor" + n, rim[k] + down, rim[(k + 1) % 4] + down);
+  }
+  add("keel", Vec3(0, -1, 0) + down, Vec3(0, 1, 0) + down);
+  add("stem", Vec3(0, -1, 0) + down, {0, -1, 0});
+  return net;
+}
+
+TEST(FindCycles, SunkenCockpitGivesEveryDeckWallAndFloorFace) {
+  // Issue 11 (the boat's cockpit). Where the keel and the stem meet the front wall's foot,
+  // and where the stem and a joint meet the rim, two surfaces meet at a crease and the
+  // junction's normal is their bisector; the straight floor and rim edges carry a normal
+  // nearly perpendicular to it, which says little about its sign. Normals are oriented
+  // along the edges whose carried normal agrees best with the far end's estimate. Oriented
+  // along the shortest edges first, the network gave 5 faces (2 of them the outer square and
+  // the rim) and one "not simple" face over everything else.
+  for (double depth : {0.5, 1.0}) {
+    const auto result = find_cycles(cockpit(depth), {}, Deadline::never());
+    expect_valid_cycles(result.network);
+    EXPECT_EQ(result.network.cycles.size(), 11u) << depth;
+    for (const Cycle& c : result.network.cycles) {
+      EXPECT_GE(c.size(), 4u) << depth;
+      EXPECT_LE(c.size(), 6u) << depth;
+    }
+    // Left out: the open border alone (8 pieces of the outer square), as turning right.
+    ASSERT_EQ(result.left_out.size(), 1u) << depth;
+    EXPECT_EQ(result.left_out[0].reason, "turns right");
+    EXPECT_EQ(result.left_out[0].curves.size(), 8u);
+    const auto uses = curve_uses(result.network);
+    for (std::size_t c = 0; c < uses.size(); ++c)
+      EXPECT_EQ(uses[c], result.network.curves[c].id.rfind("outer", 0) == 0 ? 1 : 2) << result.network.curves[c].id;
+  }
+}
+
 TEST(FindCycles, StrokeStoppingShortOfItsTargetIsExtendedOntoIt) {
   // A square whose left side stops 0.06 above the bottom (2 snap tolerances of 0.028).
   CurveNetwork net;
