@@ -116,13 +116,19 @@ TEST(SketchedNetworks, OverTracedStrokesAreConsolidated) {
 
 TEST(SketchedNetworks, FoundFacesCoverTheDrawnCurves) {
   // Issue 11's measure: the share of input curve points within 0.5 % of the bbox diagonal
-  // of the mesh. Dress was 0.25 (2 of its 6 faces found), iron 0.87.
-  for (const char* name : {"dress", "iron", "torus"}) {
-    const quad::CurveNetwork input = shared_network(name);
+  // of the mesh. Dress was 0.25 (2 of its 6 faces found), iron 0.87. Boat was 0.875 while
+  // junction normals were oriented along the shortest edges first (its cockpit was two
+  // faces over floor, walls and deck); what it still misses is in docs/design/networks.md.
+  struct Case {
+    const char* name;
+    double min_share;
+  };
+  for (const Case& c : {Case{"dress", 0.999}, Case{"iron", 0.999}, Case{"torus", 0.999}, Case{"boat", 0.95}}) {
+    const quad::CurveNetwork input = shared_network(c.name);
     const quad::Quadrangulation q = quad::quadrangulate(input, {}, Deadline(600));
     std::vector<Polyline3> curves;
-    for (const quad::Curve& c : input.curves) curves.push_back(c.points);
-    EXPECT_GE(eval::curve_coverage(curves, q.mesh).share, 0.999) << name;
+    for (const quad::Curve& k : input.curves) curves.push_back(k.points);
+    EXPECT_GE(eval::curve_coverage(curves, q.mesh).share, c.min_share) << c.name;
   }
 }
 
