@@ -443,10 +443,18 @@ struct Budget {
   std::size_t vertices = 0;
 };
 
-/// One skinned TRIANGLES primitive -> SkinnedMesh (positions, triangles, 4 influences).
+/// A mesh that moves rigidly with one joint: every vertex gets that joint with weight 1,
+/// its position mapped into the joint's bind space (`to_bind`).
+struct RigidBinding {
+  int joint = -1;
+  Eigen::Matrix4d to_bind = Eigen::Matrix4d::Identity();
+};
+
+/// One TRIANGLES primitive -> SkinnedMesh (positions, triangles, 4 influences): from its
+/// JOINTS_n/WEIGHTS_n, or bound to one joint when `rigid` is given (attributes ignored).
 rig::SkinnedMesh read_primitive(const tinygltf::Model& model, int mesh, int prim,
                                 std::size_t joint_count, const Limits& limits, Budget& budget,
-                                const Locator& loc) {
+                                const Locator& loc, const RigidBinding* rigid = nullptr) {
   const auto& p = model.meshes[mesh].primitives[prim];
   const std::string path = at(at("/meshes", mesh) + "/primitives", prim);
   if (p.mode != TINYGLTF_MODE_TRIANGLES)
@@ -470,10 +478,17 @@ rig::SkinnedMesh read_primitive(const tinygltf::Model& model, int mesh, int prim
   budget.vertices += nv;
   out.positions.resize(nv);
   for (std::size_t v = 0; v < nv; ++v) out.positions[v] = Vec3(pos.get(v, 0), pos.get(v, 1), pos.get(v, 2));
+  if (rigid) {
+    const Eigen::Matrix3d a = rigid->to_bind.topLeftCorner<3, 3>();
+    const Vec3 t = rigid->to_bind.topRightCorner<3, 1>();
+    for (Vec3& q : out.positions) q = a * q + t;
+    out.joints.assign(nv, Eigen::Vector4i(rigid->joint, 0, 0, 0));
+    out.weights.assign(nv, Eigen::Vector4d(1, 0, 0, 0));
+  }
 
   // Influences from every JOINTS_n/WEIGHTS_n set; the 4 largest per vertex are kept.
-  std::vector<std::vector<std::pair<int, double>>> influences(nv);
-  for (int set = 0;; ++set) {
+  std::vector<std::vector<std::pair<int, double>>> influences(rigid ? 0 : nv);
+  for (int set = 0; !rigid; ++set) {
     const std::string jname = "JOINTS_" + std::to_string(set);
     const std::string wname = "WEIGHTS_" + std::to_string(set);
     const int ji = attribute(jname), wi = attribute(wname);
@@ -517,9 +532,11 @@ rig::SkinnedMesh read_primitive(const tinygltf::Model& model, int mesh, int prim
         else list.emplace_back(static_cast<int>(j), w);
       }
   }
-  out.joints.resize(nv);
-  out.weights.resize(nv);
-  for (std::size_t v = 0; v < nv; ++v) {
+  if (!rigid) {
+    out.joints.resize(nv);
+    out.weights.resize(nv);
+  }
+  for (std::size_t v = 0; v < influences.size(); ++v) {
     auto& list = influences[v];
     std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) {
       return a.second != b.second ? a.second > b.second : a.first < b.first;
@@ -570,6 +587,24 @@ rig::SkinnedMesh read_primitive(const tinygltf::Model& model, int mesh, int prim
                                          static_cast<int>(3 * t + 2));
   }
   return out;
+}
+
+/// Whether skins[k] binds like skins[0]: the same joint nodes in the same order and the
+/// same inverse bind matrices (RobotExpressive's left hand has a skin of its own).
+bool same_skin(const tinygltf::Model& model, int k, const Limits& limits, const Locator& loc) {
+  const auto& a = model.skins[0];
+  const auto& b = model.skins[k];
+  if (a.joints != b.joints) return false;
+  if (a.inverseBindMatrices == b.inverseBindMatrices) return true;
+  if (a.inverseBindMatrices < 0 || b.inverseBindMatrices < 0) return false;
+  const AccessorValues va = read_accessor(model, a.inverseBindMatrices, loc, "/skins/0/inverseBindMatrices",
+                                          limits.max_joints);
+  const AccessorValues vb = read_accessor(model, b.inverseBindMatrices, loc,
+                                          at("/skins", k) + "/inverseBindMatrices", limits.max_joints);
+  if (va.values.size() != vb.values.size()) return false;
+  for (std::size_t i = 0; i < va.values.size(); ++i)
+    if (std::abs(va.values[i] - vb.values[i]) > 1e-6 * std::max(1.0, std::abs(va.values[i]))) return false;
+  return true;
 }
 
 GltfRigNodes build_rig(const tinygltf::Model& model, const Limits& limits, const Locator& loc) {
@@ -640,26 +675,43 @@ GltfRigNodes build_rig(const tinygltf::Model& model, const Limits& limits, const
       rig.inverse_bind[j] = Eigen::Map<const Eigen::Matrix4d>(ibm.values.data() + 16 * j);
   }
 
-  // Every mesh instanced by a node with skin 0, in node order, each mesh once.
+  // Every mesh instanced by a node with skin 0 or a skin equal to it (same joints, same
+  // inverse bind matrices), in node order, each mesh once; then every mesh node without a
+  // skin below a joint node, bound rigidly to that joint.
   std::vector<int> meshes;
+  std::vector<std::pair<int, RigidBinding>> rigid;
   std::vector<char> seen(model.meshes.size(), 0);
   for (std::size_t i = 0; i < nn; ++i) {
     const auto& node = model.nodes[i];
-    if (node.skin == -1) continue;
-    if (node.skin < 0 || static_cast<std::size_t>(node.skin) >= model.skins.size())
+    if (node.skin < -1 || node.skin >= static_cast<int>(model.skins.size()))
       loc.invalid(at("/nodes", i) + "/skin", "skin " + std::to_string(node.skin) + " does not exist");
-    if (node.skin != 0 || node.mesh == -1) continue;
+    if (node.mesh == -1) continue;
     if (node.mesh < 0 || static_cast<std::size_t>(node.mesh) >= model.meshes.size())
       loc.invalid(at("/nodes", i) + "/mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
+    if (node.skin == -1) {
+      RigidBinding b;
+      b.to_bind = local[i];
+      int p = parent[i];
+      for (; p >= 0 && joint_of_node[p] < 0; p = parent[p]) b.to_bind = local[p] * b.to_bind;
+      if (p < 0) continue;  // not below a joint: not part of the character
+      b.joint = joint_of_node[p];
+      b.to_bind = rig.inverse_bind[b.joint].inverse() * b.to_bind;
+      rigid.emplace_back(node.mesh, b);
+      continue;
+    }
+    if (node.skin != 0 && !same_skin(model, node.skin, limits, loc)) continue;
     if (!seen[node.mesh]) meshes.push_back(node.mesh);
     seen[node.mesh] = 1;
   }
-  if (meshes.empty())
+  if (meshes.empty() && rigid.empty())
     loc.invalid("/skins/0", "a rig without a skin: no node has skin 0 and a mesh");
   Budget budget;
   for (int m : meshes)
     for (std::size_t k = 0; k < model.meshes[m].primitives.size(); ++k)
       rig.meshes.push_back(read_primitive(model, m, static_cast<int>(k), nj, limits, budget, loc));
+  for (const auto& [m, b] : rigid)
+    for (std::size_t k = 0; k < model.meshes[m].primitives.size(); ++k)
+      rig.meshes.push_back(read_primitive(model, m, static_cast<int>(k), nj, limits, budget, loc, &b));
   if (rig.meshes.empty())
     loc.invalid("/skins/0", "a rig without a skin: the skinned meshes have no primitives");
   return out;

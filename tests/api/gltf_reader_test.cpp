@@ -16,6 +16,8 @@
 #include "api/errors.h"
 #include "tests/api/rig_files.h"
 #include "api/gltf_writer.h"
+#include "core/rig/forward_kinematics.h"
+#include "core/rig/skinning.h"
 
 namespace sketchlift::api {
 namespace {
@@ -192,11 +194,26 @@ TEST(GltfReader, RobotExpressiveHasFortyThreeNamedJoints) {
   EXPECT_EQ(child_counts(rig)[0], 5);
   EXPECT_EQ(child_counts(rig)[10], 4);
   EXPECT_EQ(parents_of(rig)[36], 2);
-  // skins[0] skins mesh 12 (node "Hand.R"): two primitives.
-  ASSERT_EQ(rig.meshes.size(), 2u);
-  EXPECT_EQ(vertex_count(rig), 554u);
-  EXPECT_EQ(triangle_count(rig), 272u);
+  // skins[0] skins mesh 12 (node "Hand.R"), skins[1] (same joints and inverse binds) mesh 13
+  // ("Hand.L"): two primitives each; the 12 meshes parented to joint nodes (15 primitives)
+  // are bound rigidly, weight 1 to that joint.
+  ASSERT_EQ(rig.meshes.size(), 19u);
+  EXPECT_EQ(vertex_count(rig), 7214u);
   expect_valid_skin(rig);
+  for (std::size_t m = 4; m < rig.meshes.size(); ++m)
+    for (std::size_t v = 0; v < rig.meshes[m].weights.size(); ++v)
+      ASSERT_EQ(rig.meshes[m].weights[v], Eigen::Vector4d(1, 0, 0, 0)) << m;
+  EXPECT_EQ(rig.meshes[4].joints[0][0], 1);  // mesh 0 "Foot.L" under joint node "Foot.L"
+  // Skinned in the bind pose, the whole body spans the box of the file's own node transforms
+  // (computed independently from the glTF JSON).
+  const TriangleMesh bind = rig::skin_rig(rig, rig::bind_world_transforms(rig));
+  Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+  for (const Vec3& p : bind.vertices) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  EXPECT_LT((lo - Vec3(-1.52069, -0.02030, -1.26915)).norm(), 1e-4);
+  EXPECT_LT((hi - Vec3(1.57876, 4.44092, 1.41604)).norm(), 1e-4);
   int roots = 0;
   for (const auto& j : rig.joints) roots += j.parent < 0;
   EXPECT_EQ(roots, 1);
