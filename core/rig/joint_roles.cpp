@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "core/rig/forward_kinematics.h"
+#include "core/rig/skinning.h"
 
 namespace sketchlift::rig {
 namespace {
@@ -13,7 +14,29 @@ namespace {
 struct Tree {
   std::vector<std::vector<int>> children;
   std::vector<Vec3> pos;
+  std::vector<std::vector<Vec3>> skin;  ///< per joint: bind vertices it moves with weight > 1/2
 };
+
+int limb_count(const Tree& t, int j) {
+  int n = 0;
+  for (int c : t.children[j]) n += !t.children[c].empty();
+  return n;
+}
+
+/// Per joint, the bind-pose skinned vertices whose largest weight (> 1/2) is that joint's.
+std::vector<std::vector<Vec3>> skin_by_joint(const Rig& rig, const std::vector<Eigen::Matrix4d>& world) {
+  std::vector<std::vector<Vec3>> out(rig.joints.size());
+  const std::vector<Eigen::Matrix4d> s = skinning_matrices(rig, world);
+  for (const SkinnedMesh& m : rig.meshes)
+    for (size_t v = 0; v < m.positions.size(); ++v) {
+      int k = 0;
+      m.weights[v].maxCoeff(&k);
+      const int j = m.joints[v][k];
+      if (m.weights[v][k] <= 0.5 || j < 0 || j >= static_cast<int>(out.size())) continue;
+      out[j].push_back((s[j] * m.positions[v].homogeneous()).head<3>());
+    }
+  return out;
+}
 
 /// Path from `start` down to its farthest (by bind distance) descendant leaf.
 std::vector<int> path_to_farthest_leaf(const Tree& t, int start) {
@@ -47,13 +70,35 @@ bool in_subtree(const Rig& rig, int j, int root) {
   return false;
 }
 
+/// Where a chain ends: its leaf joint; for a chain of one bone (hip, knee), the farthest
+/// point of the skin the leaf moves along the direction from the leaf to that skin's
+/// centroid (a shin hangs from the knee), when at least 10% of the chain's bone away, so
+/// that the limb has its second bone.
+Vec3 chain_tip(const Tree& t, const std::vector<int>& joints) {
+  const int leaf = joints.back();
+  if (joints.size() != 2 || t.skin[leaf].empty()) return t.pos[leaf];
+  Vec3 centroid = Vec3::Zero();
+  for (const Vec3& v : t.skin[leaf]) centroid += v;
+  centroid /= static_cast<double>(t.skin[leaf].size());
+  const Vec3 d = (centroid - t.pos[leaf]).normalized();
+  if (!d.allFinite()) return t.pos[leaf];
+  double reach = 0.0;
+  for (const Vec3& v : t.skin[leaf]) reach = std::max(reach, (v - t.pos[leaf]).dot(d));
+  const double bone = (t.pos[leaf] - t.pos[joints[0]]).norm();
+  return reach > 0.1 * bone ? Vec3(t.pos[leaf] + reach * d) : t.pos[leaf];
+}
+
 Limb make_limb(const Tree& t, std::vector<int> joints) {
   Limb limb;
   limb.joints = std::move(joints);
-  const int bones = static_cast<int>(limb.joints.size()) - 1;
+  limb.tip = chain_tip(t, limb.joints);
+  std::vector<Vec3> ends;
+  for (size_t k = 0; k < limb.joints.size(); ++k) ends.push_back(t.pos[limb.joints[k]]);
+  const bool tip_bone = (limb.tip - ends.back()).norm() > 0;
+  const int bones = static_cast<int>(limb.joints.size()) - (tip_bone ? 0 : 1);
+  if (tip_bone) ends.push_back(limb.tip);
   std::vector<std::pair<double, int>> len;
-  for (int b = 0; b < bones; ++b)
-    len.emplace_back(-(t.pos[limb.joints[b + 1]] - t.pos[limb.joints[b]]).norm(), b);
+  for (int b = 0; b < bones; ++b) len.emplace_back(-(ends[b + 1] - ends[b]).norm(), b);
   std::sort(len.begin(), len.end());
   if (bones >= 2) {
     limb.upper = std::min(len[0].second, len[1].second);
@@ -70,19 +115,21 @@ Limb make_limb(const Tree& t, std::vector<int> joints) {
 JointRoles find_joint_roles(const Rig& rig) {
   const std::vector<int> order = parents_first_order(rig);
   Tree t;
-  t.pos = joint_positions(bind_world_transforms(rig));
+  const std::vector<Eigen::Matrix4d> world = bind_world_transforms(rig);
+  t.pos = joint_positions(world);
+  t.skin = skin_by_joint(rig, world);
   t.children.resize(rig.joints.size());
   for (int j : order)
     if (rig.joints[j].parent >= 0) t.children[rig.joints[j].parent].push_back(j);
   JointRoles r;
   for (int j : order)
-    if (t.children[j].size() >= 3) {
+    if (limb_count(t, j) >= 3) {
       r.pelvis = j;
       break;
     }
-  if (r.pelvis < 0) throw Unsolvable("/joints", "not a humanoid skeleton: no joint branches into three");
+  if (r.pelvis < 0) throw Unsolvable("/joints", "not a humanoid skeleton: no joint branches into three limbs");
   for (int j : order)
-    if (j != r.pelvis && t.children[j].size() >= 3 && in_subtree(rig, j, r.pelvis)) {
+    if (j != r.pelvis && t.children[j].size() >= 3 && limb_count(t, j) >= 2 && in_subtree(rig, j, r.pelvis)) {
       r.chest = j;
       break;
     }
@@ -97,9 +144,9 @@ JointRoles find_joint_roles(const Rig& rig) {
   // Legs: pelvis subtrees without the chest, lowest leaves first.
   std::vector<std::pair<double, std::vector<int>>> legs;
   for (int c : t.children[r.pelvis]) {
-    if (in_subtree(rig, r.chest, c)) continue;
+    if (in_subtree(rig, r.chest, c) || t.children[c].empty()) continue;
     std::vector<int> p = path_to_farthest_leaf(t, c);
-    legs.emplace_back(t.pos[p.back()].dot(r.up), std::move(p));
+    legs.emplace_back(chain_tip(t, p).dot(r.up), std::move(p));
   }
   std::sort(legs.begin(), legs.end());
   if (legs.size() < 2) throw Unsolvable("/joints", "not a humanoid skeleton: fewer than two legs");
@@ -121,20 +168,33 @@ JointRoles find_joint_roles(const Rig& rig) {
     }
   }
   Limb leg_a = make_limb(t, legs[0].second), leg_b = make_limb(t, legs[1].second);
-  if (leg_a.end < 0 || leg_b.end < 0)
-    throw Unsolvable("/joints", "legs without a foot bone: cannot tell the front from the back");
   Vec3 fwd = Vec3::Zero();
-  for (const Limb* l : {&leg_a, &leg_b}) {
-    const Vec3 foot = t.pos[l->joints[l->end + 1]] - t.pos[l->joints[l->end]];
-    fwd += foot - foot.dot(r.up) * r.up;
+  if (leg_a.end >= 0 && leg_b.end >= 0) {
+    for (const Limb* l : {&leg_a, &leg_b}) {
+      const Vec3 foot = l->bone_end(t.pos, l->end) - t.pos[l->joints[l->end]];
+      fwd += foot - foot.dot(r.up) * r.up;
+    }
+    if (fwd.norm() < 1e-9) throw Unsolvable("/joints", "foot bones point straight along the spine");
+  } else {
+    // No foot bones: knees bend forward. The knee's offset from the hip-tip line.
+    double length = 0.0;
+    for (const Limb* l : {&leg_a, &leg_b}) {
+      if (l->lower < 0) throw Unsolvable("/joints", "legs of one bone: cannot tell the front from the back");
+      const Vec3 hip = t.pos[l->joints[l->upper]], knee = t.pos[l->joints[l->lower]];
+      const Vec3 axis = (l->bone_end(t.pos, l->lower) - hip).normalized();
+      const Vec3 off = (knee - hip) - (knee - hip).dot(axis) * axis;
+      fwd += off - off.dot(r.up) * r.up;
+      length += (knee - hip).norm();
+    }
+    if (fwd.norm() < 0.02 * length)
+      throw Unsolvable("/joints", "legs without a foot bone and with straight knees: cannot tell the front from the back");
   }
-  if (fwd.norm() < 1e-9) throw Unsolvable("/joints", "foot bones point straight along the spine");
   r.forward = fwd.normalized();
   r.left = r.up.cross(r.forward).normalized();
   const bool a_left = (t.pos[arm_a.back()] - t.pos[arm_b.back()]).dot(r.left) > 0;
   r.left_arm = make_limb(t, a_left ? arm_a : arm_b);
   r.right_arm = make_limb(t, a_left ? arm_b : arm_a);
-  const bool la_left = (t.pos[leg_a.joints.back()] - t.pos[leg_b.joints.back()]).dot(r.left) > 0;
+  const bool la_left = (leg_a.tip - leg_b.tip).dot(r.left) > 0;
   r.left_leg = la_left ? leg_a : leg_b;
   r.right_leg = la_left ? leg_b : leg_a;
   return r;

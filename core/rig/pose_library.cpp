@@ -19,7 +19,7 @@ double deg(double d) { return d * M_PI / 180.0; }
 class PoseBuilder {
  public:
   PoseBuilder(const Rig& rig, const JointRoles& roles)
-      : rig_(rig), roles_(roles), bind_(joint_positions(bind_world_transforms(rig))),
+      : rig_(rig), roles_(roles), bind_world_(bind_world_transforms(rig)), bind_(joint_positions(bind_world_)),
         rotation_(rig.joints.size(), Eigen::Quaterniond::Identity()), set_(rig.joints.size(), 0) {}
 
   /// Body-frame direction (left, up, forward) -> world, normalised.
@@ -33,11 +33,11 @@ class PoseBuilder {
     set_[joint] = 1;
   }
 
-  /// Points the bone from limb.joints[bone] to limb.joints[bone + 1] along `target`.
+  /// Points the bone from limb.joints[bone] to its end (Limb::bone_end) along `target`.
   void aim(const Limb& limb, int bone, const Vec3& target) {
     if (bone < 0) return;
-    const int j = limb.joints[bone], child = limb.joints[bone + 1];
-    const Vec3 b = (bind_[child] - bind_[j]).normalized();
+    const int j = limb.joints[bone];
+    const Vec3 b = (limb.bone_end(bind_, bone) - bind_[j]).normalized();
     const Eigen::Quaterniond parent = accumulated(rig_.joints[j].parent);
     rotation_[j] = Eigen::Quaterniond::FromTwoVectors(b, parent.conjugate() * target);
     set_[j] = 1;
@@ -50,11 +50,18 @@ class PoseBuilder {
     // feet on the ground: keep the lowest leg end at its bind height
     const PosedRig posed = apply_pose(rig_, p);
     double bind_low = std::numeric_limits<double>::infinity(), posed_low = bind_low;
-    for (const Limb* l : {&roles_.left_leg, &roles_.right_leg})
+    for (const Limb* l : {&roles_.left_leg, &roles_.right_leg}) {
       for (int j : l->joints) {
         bind_low = std::min(bind_low, bind_[j].dot(roles_.up));
         posed_low = std::min(posed_low, posed.joint_positions[j].dot(roles_.up));
       }
+      if (l->lower + 1 == static_cast<int>(l->joints.size())) {  // the shin ends at the tip
+        const int last = l->joints.back();
+        const Eigen::Matrix4d m = posed.world[last] * bind_world_[last].inverse();
+        bind_low = std::min(bind_low, l->tip.dot(roles_.up));
+        posed_low = std::min(posed_low, (m * l->tip.homogeneous()).head<3>().dot(roles_.up));
+      }
+    }
     p.root_translation = (bind_low - posed_low) * roles_.up;
     return p;
   }
@@ -68,6 +75,7 @@ class PoseBuilder {
 
   const Rig& rig_;
   const JointRoles& roles_;
+  std::vector<Eigen::Matrix4d> bind_world_;
   std::vector<Vec3> bind_;
   std::vector<Eigen::Quaterniond> rotation_;
   std::vector<char> set_;
