@@ -53,6 +53,47 @@ bool match_subtrees(const GestureSkeleton& s, int a, int b, double tol,
   return true;
 }
 
+/// Joints that ride whatever their distance: digits and helper leaves (gesture_skeleton).
+std::vector<char> forced_riders(const rig::Rig& rig, const GestureSkeleton& s, double min_length,
+                                const SkeletonOptions& o) {
+  const int n = static_cast<int>(rig.joints.size());
+  std::vector<char> ride(n, 0);
+  if (!rig.meshes.empty()) {
+    std::vector<char> moves(n, 0);
+    for (const rig::SkinnedMesh& m : rig.meshes)
+      for (size_t v = 0; v < m.weights.size(); ++v)
+        for (int k = 0; k < 4; ++k)
+          if (m.weights[v][k] > 0 && m.joints[v][k] >= 0 && m.joints[v][k] < n) moves[m.joints[v][k]] = 1;
+    for (int j = 0; j < n; ++j) ride[j] = s.children[j].empty() && !moves[j] && s.parent[j] >= 0;
+  }
+  // Length of the branchless chain from j to its leaf, -1 when the subtree branches.
+  std::vector<double> chain(n, -1.0);
+  for (auto it = s.order.rbegin(); it != s.order.rend(); ++it) {
+    const int j = *it;
+    if (s.children[j].empty()) chain[j] = 0.0;
+    else if (s.children[j].size() == 1 && chain[s.children[j][0]] >= 0)
+      chain[j] = (s.bind[s.children[j][0]] - s.bind[j]).norm() + chain[s.children[j][0]];
+  }
+  for (int g = 0; g < n; ++g) {
+    const int p = s.parent[g];
+    if (p < 0) continue;
+    const double limit = o.digit_fraction * (s.bind[g] - s.bind[p]).norm();
+    std::vector<int> digits;
+    for (int k : s.children[p]) {
+      if ((s.bind[k] - s.bind[g]).norm() >= min_length) continue;  // g itself, or at its place
+      for (int c : s.children[k])
+        if (chain[c] >= 0 && (s.bind[c] - s.bind[g]).norm() + chain[c] <= limit) digits.push_back(c);
+    }
+    if (static_cast<int>(digits.size()) < o.min_digits) continue;
+    for (int c : digits)
+      for (int j = c;; j = s.children[j][0]) {
+        ride[j] = 1;
+        if (s.children[j].empty()) break;
+      }
+  }
+  return ride;
+}
+
 void find_symmetry(GestureSkeleton& s, double tol) {
   std::vector<std::string> memo(s.nodes());
   std::vector<double> subtree_length(s.nodes(), 0.0);
@@ -113,10 +154,14 @@ GestureSkeleton gesture_skeleton(const rig::Rig& rig, const SkeletonOptions& opt
   const double min_length = options.min_bone_fraction * s.height;
   s.joint_node.assign(n, -1);
   s.rides_with.assign(n, -1);
+  const std::vector<char> forced = forced_riders(rig, s, min_length, options);
   for (int j : s.order) {
     int anchor = -1;
     if (s.parent[j] >= 0) anchor = s.rides_with[s.parent[j]];
-    const bool embed = anchor < 0 || (s.bind[j] - s.bind[anchor]).norm() >= min_length;
+    bool embed = anchor < 0 || (!forced[j] && (s.bind[j] - s.bind[anchor]).norm() >= min_length);
+    if (embed && s.parent[j] >= 0)
+      for (int k : s.children[s.parent[j]])  // an embedded sibling at its place
+        if (k != j && s.joint_node[k] >= 0 && (s.bind[k] - s.bind[j]).norm() < min_length) embed = false;
     if (embed) {
       s.joint_node[j] = s.nodes();
       s.node_joint.push_back(j);

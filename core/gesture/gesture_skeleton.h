@@ -19,6 +19,12 @@ struct SkeletonOptions {
   /// Two sibling subtrees are mirror-symmetric when they have the same shape and their bone
   /// lengths agree within this relative tolerance. Ours.
   double symmetry_tolerance = 0.1;
+  /// Digits: when at least `min_digits` branchless chains hang off one joint (or off joints
+  /// at its position, as one palm joint per finger) and each is at most `digit_fraction` of
+  /// the bone into that joint long, they ride with it: the hand or foot is one rigid
+  /// terminal. Ours: a gesture drawing shows a hand as a shape, not its fingers' pose.
+  int min_digits = 3;
+  double digit_fraction = 0.5;
 };
 
 /// The skeleton as the embedding sees it. Joint indices are those of Rig::joints.
@@ -45,7 +51,10 @@ struct GestureSkeleton {
   bool terminal(int node) const { return node_children[node].empty(); }
 };
 
-/// Builds the skeleton of `rig`. Throws InvalidInput("/rig") when the skin joints do not
+/// Builds the skeleton of `rig`. Not embedded (riders): joints within
+/// `min_bone_fraction` of their embedded ancestor or of an embedded sibling, digits (see
+/// SkeletonOptions), and, when the rig has meshes, leaf joints that move no vertex (IK and
+/// pole targets). Throws InvalidInput("/rig") when the skin joints do not
 /// form one tree (several roots) or there are fewer than two joints, naming the roots.
 /// O(joints).
 GestureSkeleton gesture_skeleton(const rig::Rig& rig, const SkeletonOptions& options = {});

@@ -36,6 +36,50 @@ TEST(GestureSkeleton, ShortBonesRideWithTheirParent) {
   EXPECT_NEAR(s.node_length[s.joint_node[3]], 0.5, 1e-12);
 }
 
+/// An arm ending in three coincident palm joints (one per finger, as RobotExpressive), each
+/// with a finger of two short bones, and a pole-target leaf under the root.
+rig::Rig hand_rig(bool pole_moves_skin) {
+  rig::Rig r;
+  r.joints = {joint("root", -1, Vec3(0, 0, 0)),      joint("elbow", 0, Vec3(0, 1, 0)),
+              joint("palm_a", 1, Vec3(0, 0.5, 0)),   joint("palm_b", 1, Vec3(0, 0.5, 0)),
+              joint("palm_c", 1, Vec3(0, 0.5, 0)),   joint("a1", 2, Vec3(0.05, 0.1, 0)),
+              joint("a2", 5, Vec3(0, 0.1, 0)),       joint("b1", 3, Vec3(0, 0.1, 0)),
+              joint("b2", 7, Vec3(0, 0.1, 0)),       joint("c1", 4, Vec3(-0.05, 0.1, 0)),
+              joint("c2", 9, Vec3(0, 0.1, 0)),       joint("pole", 0, Vec3(0, 0.5, 1))};
+  r.inverse_bind.assign(r.joints.size(), Eigen::Matrix4d::Identity());
+  rig::SkinnedMesh m;
+  const int moving = pole_moves_skin ? 12 : 11;
+  for (int j = 0; j < moving; ++j) {
+    m.positions.push_back(Vec3(0, 0.1 * j, 0));
+    m.joints.push_back(Eigen::Vector4i(j, 0, 0, 0));
+    m.weights.push_back(Eigen::Vector4d(1, 0, 0, 0));
+  }
+  r.meshes.push_back(m);
+  return r;
+}
+
+TEST(GestureSkeleton, FingersCoincidentPalmsAndPoleTargetsRide) {
+  const GestureSkeleton s = gesture_skeleton(hand_rig(false));
+  // Embedded: root, elbow, the first palm. The other palms lie at its place, the fingers
+  // (0.21 and 0.2 long, at most half the 0.5 forearm) are digits, the pole moves no skin.
+  ASSERT_EQ(s.nodes(), 3);
+  EXPECT_EQ(s.node_joint, (std::vector<int>{0, 1, 2}));
+  for (int j = 3; j <= 11; ++j) EXPECT_EQ(s.joint_node[j], -1) << j;
+  EXPECT_EQ(s.rides_with[3], 1);   // a coincident palm rides with the elbow
+  EXPECT_EQ(s.rides_with[6], 2);   // a finger with its palm
+  EXPECT_EQ(s.rides_with[11], 0);  // the pole with the root
+  EXPECT_TRUE(s.terminal(2));
+  // A leaf that moves skin is embedded.
+  const GestureSkeleton t = gesture_skeleton(hand_rig(true));
+  EXPECT_EQ(t.nodes(), 4);
+  EXPECT_EQ(t.joint_node[11], 2);
+  // Asking for four digits: the three fingers are embedded (their 0.1 bones exceed 4% of the
+  // 1.7 height).
+  SkeletonOptions o;
+  o.min_digits = 4;
+  EXPECT_EQ(gesture_skeleton(hand_rig(false), o).nodes(), 3 + 6);
+}
+
 TEST(GestureSkeleton, MirrorLegsAreOneSymmetricGroup) {
   const GestureSkeleton s = gesture_skeleton(y_rig());
   ASSERT_EQ(s.symmetric_groups.size(), 1u);
