@@ -141,7 +141,8 @@ JointRoles find_joint_roles(const Rig& rig) {
   r.up = (t.pos[r.chest] - t.pos[r.pelvis]).normalized();
   if (!r.up.allFinite()) throw Unsolvable("/joints", "pelvis and chest coincide");
 
-  // Legs: pelvis subtrees without the chest, lowest leaves first.
+  // Legs: the pelvis limbs without the chest; of three or more (a tail), the pair most
+  // alike (joint count, then length), ties to the lowest tips along up.
   std::vector<std::pair<double, std::vector<int>>> legs;
   for (int c : t.children[r.pelvis]) {
     if (in_subtree(rig, r.chest, c) || t.children[c].empty()) continue;
@@ -150,6 +151,27 @@ JointRoles find_joint_roles(const Rig& rig) {
   }
   std::sort(legs.begin(), legs.end());
   if (legs.size() < 2) throw Unsolvable("/joints", "not a humanoid skeleton: fewer than two legs");
+  if (legs.size() > 2) {
+    auto length = [&](const std::vector<int>& p) {
+      double l = (t.pos[p[0]] - t.pos[r.pelvis]).norm();
+      for (size_t k = 1; k < p.size(); ++k) l += (t.pos[p[k]] - t.pos[p[k - 1]]).norm();
+      return l;
+    };
+    double best = std::numeric_limits<double>::infinity();
+    size_t ba = 0, bb = 1;
+    for (size_t a = 0; a < legs.size(); ++a)
+      for (size_t b = a + 1; b < legs.size(); ++b) {
+        const double la = length(legs[a].second), lb = length(legs[b].second);
+        const double cost = std::abs(static_cast<double>(legs[a].second.size()) - legs[b].second.size()) +
+                            std::abs(la - lb) / std::max({la, lb, 1e-12});
+        if (cost < best - 1e-9) {
+          best = cost;
+          ba = a;
+          bb = b;
+        }
+      }
+    legs = {legs[ba], legs[bb]};
+  }
   // Arms and neck from the chest.
   std::vector<std::pair<double, std::vector<int>>> branches;
   for (int c : t.children[r.chest]) {
@@ -168,8 +190,17 @@ JointRoles find_joint_roles(const Rig& rig) {
     }
   }
   Limb leg_a = make_limb(t, legs[0].second), leg_b = make_limb(t, legs[1].second);
+  // A quadruped's legs hang across its spine, a humanoid's along it.
+  const Vec3 leg_dir = (0.5 * (leg_a.tip + leg_b.tip) - t.pos[r.pelvis]).normalized();
+  r.quadruped = leg_dir.dot(r.up) > -0.8;
   Vec3 fwd = Vec3::Zero();
-  if (leg_a.end >= 0 && leg_b.end >= 0) {
+  if (r.quadruped) {
+    const Vec3 tips = 0.25 * (leg_a.tip + leg_b.tip + t.pos[arm_a.back()] + t.pos[arm_b.back()]);
+    const Vec3 spine = t.pos[r.chest] - t.pos[r.pelvis];
+    r.up = (0.5 * (t.pos[r.pelvis] + t.pos[r.chest]) - tips).normalized();
+    fwd = spine - spine.dot(r.up) * r.up;
+    if (fwd.norm() < 1e-9 * spine.norm()) throw Unsolvable("/joints", "the spine stands on the legs' ground");
+  } else if (leg_a.end >= 0 && leg_b.end >= 0) {
     for (const Limb* l : {&leg_a, &leg_b}) {
       const Vec3 foot = l->bone_end(t.pos, l->end) - t.pos[l->joints[l->end]];
       fwd += foot - foot.dot(r.up) * r.up;

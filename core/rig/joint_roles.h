@@ -1,4 +1,4 @@
-// core/rig/joint_roles.h — which joints of an unnamed humanoid skeleton are the spine,
+// core/rig/joint_roles.h — which joints of an unnamed humanoid or quadruped skeleton are the spine,
 // neck, arms and legs, found from the hierarchy and bind positions alone.
 #pragma once
 #include <vector>
@@ -36,8 +36,10 @@ struct JointRoles {
   std::vector<int> spine;   ///< path pelvis -> chest, both included
   std::vector<int> neck;    ///< path from the chest's neck child to the head leaf
   Limb left_arm, right_arm, left_leg, right_leg;  ///< the character's own left/right
-  Vec3 up = Vec3::UnitY();       ///< pelvis -> chest, unit
-  Vec3 forward = Vec3::UnitZ();  ///< where the feet point (perpendicular to up), unit
+  /// Whether the legs hang across the spine (hind legs at the pelvis, front legs as arms).
+  bool quadruped = false;
+  Vec3 up = Vec3::UnitY();       ///< pelvis -> chest; a quadruped's: away from its four feet
+  Vec3 forward = Vec3::UnitZ();  ///< where the feet point (a quadruped's: toward the chest), perpendicular to up
   Vec3 left = Vec3::UnitX();     ///< up x forward: the character's left
 };
 
@@ -47,12 +49,17 @@ struct JointRoles {
 ///  - pelvis: the first joint (parents-first order, so the shallowest) with >= 3 limbs;
 ///    chest: the first joint below it with >= 3 children, >= 2 of them limbs (the head may
 ///    be a leaf). up = chest - pelvis.
-///  - legs: the two pelvis limbs not holding the chest whose farthest leaves (tips) lie
-///    lowest along up; arms: the two chest subtrees whose leaves lie farthest from the up
-///    axis; neck: the remaining chest subtree whose leaf lies highest.
+///  - legs: the two pelvis limbs not holding the chest (of three or more, as with a tail,
+///    the pair most alike in joint count and length; then the lowest tips along up); arms:
+///    the two chest subtrees whose leaves lie farthest from the up axis; neck: the
+///    remaining chest subtree whose leaf lies highest.
+///  - quadruped: the legs leave the pelvis across the spine (the angle between pelvis ->
+///    legs' tips and up is under 143 degrees, cos > -0.8); then the arms are the front legs, up points
+///    from the four tips' mean to the spine's middle and forward is pelvis -> chest,
+///    perpendicular to up (toward the head).
 ///  - a chain of two joints whose leaf moves skin ends at the tip of that skin (Limb::tip),
 ///    so a leg of two joints (hip, knee) has two bones.
-///  - forward: the mean direction of the two foot bones (the bone after the shin),
+///  - otherwise forward: the mean direction of the two foot bones (the bone after the shin),
 ///    perpendicular to up; without foot bones, the direction the knees bend (the knee's
 ///    offset from the hip-tip line, perpendicular to up). left = up x forward; the left
 ///    arm/leg is the one on +left.

@@ -72,6 +72,28 @@ TEST(JointRoles, RobotExpressiveIkFeetAndKneeEndedLegs) {
   EXPECT_GT(r.left.dot(Vec3::UnitX()), 0.99);
 }
 
+// Fox: the hip branches into spine, tail and two hind legs; the chest into neck and two
+// front legs. The legs are the alike pair (the tail has 3 joints, the legs 4); the legs
+// hang across the spine, so it is a quadruped facing its head (+Z), up away from its feet.
+TEST(JointRoles, FoxIsAQuadrupedFacingItsHead) {
+  const Rig rig = testing::shared_rig("Fox.glb");
+  const JointRoles r = find_joint_roles(rig);
+  EXPECT_TRUE(r.quadruped);
+  EXPECT_EQ(rig.joints[r.pelvis].name, "b_Hip_01");
+  EXPECT_EQ(rig.joints[r.chest].name, "b_Spine02_03");
+  EXPECT_EQ(r.neck, (std::vector<int>{5, 6}));
+  EXPECT_EQ(r.left_leg.joints, (std::vector<int>{16, 17, 18, 19}));   // b_LeftLeg01_015 ...
+  EXPECT_EQ(r.right_leg.joints, (std::vector<int>{20, 21, 22, 23}));
+  EXPECT_EQ(r.left_arm.joints, (std::vector<int>{10, 11, 12}));       // b_LeftUpperArm_09 ...
+  EXPECT_EQ(r.right_arm.joints, (std::vector<int>{7, 8, 9}));
+  EXPECT_GT(r.forward.dot(Vec3::UnitZ()), 0.98);
+  EXPECT_GT(r.up.dot(Vec3::UnitY()), 0.98);
+  EXPECT_GT(r.left.dot(Vec3::UnitX()), 0.99);
+  EXPECT_NEAR(r.forward.dot(r.up), 0.0, 1e-12);
+  for (const char* file : {"RiggedFigure.glb", "CesiumMan.glb", "RobotExpressive.glb"})
+    EXPECT_FALSE(find_joint_roles(testing::shared_rig(file)).quadruped) << file;
+}
+
 TEST(JointRoles, NonHumanoidIsUnsolvable) {
   EXPECT_THROW(find_joint_roles(testing::two_bone_tube()), Unsolvable);
 }
