@@ -3,6 +3,8 @@
 // limits 413, and a multipart ground-truth request is answered with the pose.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/api/gesture_requests.h"
@@ -124,6 +126,32 @@ TEST_F(PoseFromGestureHttp, MultipartGroundTruthDrawingIsPosed) {
   EXPECT_EQ(g->status, 200);
   EXPECT_EQ(g->get_header_value("Content-Type"), "model/gltf-binary");
   EXPECT_EQ(g->body.substr(0, 4), "glTF");
+  expect_alive(server_);
+}
+
+// RobotExpressive: 43 joints with fingers, its feet IK leaves under the root, most of its
+// body meshes parented rigidly to joint nodes (docs/design/gesture.md "Rigs").
+TEST_F(PoseFromGestureHttp, RigWithFingersAndIkFeetIsPosed) {
+  const std::string glb = t::shared_rig_bytes("RobotExpressive.glb");
+  const rig::Rig rig = t::shared_rig("RobotExpressive.glb");
+  const t::DrawnPose truth = t::drawn_pose(rig, "walking");
+  auto r = post_multipart(glb, truth.svg);
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const json doc = json::parse(r->body);
+  ASSERT_EQ(doc["joints"].size(), 43u);
+  for (const auto& j : doc["joints"])
+    for (const char* k : {"rotation", "translation", "position"})
+      for (const auto& x : j[k]) ASSERT_TRUE(std::isfinite(x.get<double>())) << k;
+  // The estimated scale: the drawing's height over the bind character's, within 10%.
+  EXPECT_NEAR(doc["camera"]["scale"].get<double>() / truth.scale, 1.0, 0.1);
+  // The posed joints lie on the drawing: their 2D box within 25% of the true joints' height.
+  double lo = 1e300, hi = -1e300;
+  for (const auto& j : doc["joints"]) {
+    lo = std::min(lo, j["position"][1].get<double>());
+    hi = std::max(hi, j["position"][1].get<double>());
+  }
+  EXPECT_NEAR((hi - lo) / truth.height, 1.0, 0.25);
   expect_alive(server_);
 }
 
