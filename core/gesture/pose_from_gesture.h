@@ -51,7 +51,7 @@ struct PoseFromGestureOptions {
   double rescale_tolerance = 0.0;
   int candidates = 1;               ///< distinct poses to return (API.md options.candidates)
   int permutations_lifted = 3;      ///< symmetric permutations lifted to 3D and ranked. Ours.
-  double twist_weight = 1.0;        ///< ranking: per radian of torso twist (5.5.5). Ours.
+  double twist_weight = 4.0;        ///< ranking: per radian of torso twist (5.5.5). Ours.
   double front_weight = 0.5;        ///< ranking: 0 facing the viewer .. this, facing away. Ours.
   /// Two candidates are distinct when their joints differ by this fraction of the drawing's
   /// height on average. Ours.
