@@ -9,9 +9,12 @@
 #include <cstring>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 #include "api/gltf_reader.h"
+#include "api/gltf_weights.h"
 #include "api/request_context.h"
 #include "core/errors.h"
 
@@ -258,6 +261,8 @@ std::string encode(const Json& doc, const std::string& bin, bool binary) {
   return binary ? make_glb(text, bin) : text;
 }
 
+
+
 }  // namespace
 
 std::vector<Eigen::Matrix4d> bind_world_from_positions(const std::vector<Vec3>& positions) {
@@ -411,17 +416,23 @@ std::string write_posed_rig(std::string_view original, bool input_is_glb,
     const Json trs = trs_json(node_local);
     for (const char* key : {"translation", "rotation", "scale"}) node[key] = trs[key];
   }
-  if (!options.binary && !bin.empty()) {
-    // The GLB-stored buffer (buffers[0] without a uri) becomes a data: URI of byteLength bytes.
-    auto& buffer = doc["buffers"][0];
-    if (!buffer.contains("uri")) {
-      const std::size_t length = buffer["byteLength"].get<std::size_t>();
-      buffer["uri"] = "data:application/octet-stream;base64," + base64_encode(bin.substr(0, length));
+  std::vector<std::string> buffers = buffer_bytes(doc, bin);
+  const std::vector<char> changed = normalize_joint_weights(doc, buffers);
+  std::string bin_out(bin);
+  for (std::size_t b = 0; b < buffers.size(); ++b) {
+    auto& buffer = doc["buffers"][b];
+    const bool embedded = !buffer.contains("uri");
+    if (embedded) bin_out = buffers[b];
+    // Text output: the GLB-stored buffer becomes a data: URI of byteLength bytes.
+    if (changed[b] || (embedded && !options.binary)) {
+      const std::string data = buffers[b].substr(0, buffer["byteLength"].get<std::size_t>());
+      if (!embedded || !options.binary)
+        buffer["uri"] = "data:application/octet-stream;base64," + base64_encode(data);
     }
-    bin = {};
   }
+  if (!options.binary) bin_out.clear();
   const std::string text = doc.dump();
-  return options.binary ? make_glb(text, bin) : text;
+  return options.binary ? make_glb(text, bin_out) : text;
 }
 
 }  // namespace sketchlift::api

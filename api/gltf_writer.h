@@ -49,7 +49,8 @@ std::string write_gltf_mesh(const PolyMesh& mesh, const GltfSkinOutput* skin,
 /// The input rig (GLB bytes when input_is_glb, else glTF JSON with data: URIs) with the
 /// local TRS of the nodes of skins[0].joints replaced so that joint i has `joint_local[i]`
 /// relative to its parent joint (rig::Joint::rest's convention; non-joint nodes between a
-/// joint and its parent joint keep their transforms). Everything else is kept as it was.
+/// joint and its parent joint keep their transforms), and joint weights that do not sum to 1
+/// rescaled so that they do (normalize_joint_weights). Everything else is kept as it was.
 /// options.binary picks GLB or glTF output; other options are ignored. Errors as
 /// read_rig_glb / read_rig_gltf_json, and InvalidInput at "/joints" for a count mismatch.
 std::string write_posed_rig(std::string_view original_glb_or_gltf, bool input_is_glb,

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -16,6 +17,7 @@
 #include "api/errors.h"
 #include "tests/api/rig_files.h"
 #include "api/gltf_reader.h"
+#include "api/gltf_weights.h"
 
 namespace sketchlift::api {
 namespace {
@@ -350,6 +352,87 @@ TEST(GltfWriter, PosedRigAsGltfTextAndWrongJointCount) {
   EXPECT_EQ(again.meshes[0].weights, rest.meshes[0].weights);
   pose.pop_back();
   EXPECT_THROW(write_posed_rig(original, true, pose, GltfWriteOptions{}), InvalidInput);
+}
+
+
+/// Per vertex, the sum of WEIGHTS_0 of every primitive of a GLB (float weights).
+std::vector<double> weight_sums(const std::string& glb) {
+  const GlbChunks chunks = split_glb(glb);
+  const json doc = json::parse(chunks.json);
+  std::vector<double> sums;
+  for (const auto& mesh : doc["meshes"])
+    for (const auto& prim : mesh["primitives"]) {
+      if (!prim["attributes"].contains("WEIGHTS_0")) continue;
+      const auto& a = doc["accessors"][prim["attributes"]["WEIGHTS_0"].get<int>()];
+      const auto& view = doc["bufferViews"][a["bufferView"].get<int>()];
+      const std::size_t stride = view.value("byteStride", 16);
+      const std::size_t offset = view.value("byteOffset", 0) + a.value("byteOffset", 0);
+      for (std::size_t v = 0; v < a["count"].get<std::size_t>(); ++v) {
+        float w[4];
+        std::memcpy(w, chunks.bin.data() + offset + v * stride, sizeof w);
+        sums.push_back(double(w[0]) + w[1] + w[2] + w[3]);
+      }
+    }
+  return sums;
+}
+
+// CesiumMan's, RiggedFigure's and RobotExpressive's own files carry weight sums from 0.34 to
+// 1.09 (the validator reports 210, 31 and 752 errors); their posed rigs must pass.
+TEST(GltfWriter, PosedRigsOfUnnormalizedFilesPassTheValidator) {
+  for (const char* name : {"CesiumMan.glb", "RiggedFigure.glb", "RobotExpressive.glb"}) {
+    SCOPED_TRACE(name);
+    const std::string original = testing::shared_rig_bytes(name);
+    const rig::Rig rest = read_rig_glb(original, Limits{});
+    std::vector<rig::Transform> pose;
+    for (const auto& j : rest.joints) pose.push_back(j.rest);
+    pose.back().rotation = pose.back().rotation * Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Vec3::UnitZ()));
+    const std::string posed = write_posed_rig(original, true, pose, GltfWriteOptions{});
+    expect_valid(posed, "posed.glb");
+    const std::vector<double> before = weight_sums(original), after = weight_sums(posed);
+    ASSERT_EQ(before.size(), after.size());
+    const double worst_before = *std::max_element(before.begin(), before.end(), [](double a, double b) {
+      return std::abs(a - 1) < std::abs(b - 1);
+    });
+    EXPECT_GT(std::abs(worst_before - 1), 0.05);
+    for (double s : after)
+      if (s > 0) ASSERT_NEAR(s, 1.0, 1e-6);
+    // The reader normalizes on read, so the rig it sees is the same one.
+    const rig::Rig back = read_rig_glb(posed, Limits{});
+    ASSERT_EQ(back.meshes.size(), rest.meshes.size());
+    for (std::size_t m = 0; m < rest.meshes.size(); ++m)
+      for (std::size_t v = 0; v < rest.meshes[m].weights.size(); ++v)
+        ASSERT_LT((back.meshes[m].weights[v] - rest.meshes[m].weights[v]).cwiseAbs().maxCoeff(), 1e-6) << m << " " << v;
+  }
+}
+
+// Normalized unsigned bytes over two sets: each vertex's weights are scaled to sum to 255
+// exactly (the remainder on the largest); sums of 255 and of 0 are left as they are.
+TEST(GltfWeights, NormalizedBytesOverTwoSetsSumToTheMaximum) {
+  // Vertex 0: 100 + 50 | 50 = 200 -> 128 + 64 | 64 = 256 -> largest takes -1: 127, 64, 64.
+  // Vertex 1: already 255. Vertex 2: all zero.
+  const std::string set0 = std::string("\x64\x32\x00\x00" "\xff\x00\x00\x00" "\x00\x00\x00\x00", 12);
+  const std::string set1 = std::string("\x32\x00\x00\x00" "\x00\x00\x00\x00" "\x00\x00\x00\x00", 12);
+  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(R"({
+    "buffers": [{"byteLength": 24}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 12}, {"buffer": 0, "byteOffset": 12, "byteLength": 12}],
+    "accessors": [
+      {"bufferView": 0, "componentType": 5121, "normalized": true, "count": 3, "type": "VEC4", "min": [0,0,0,0], "max": [255,50,0,0]},
+      {"bufferView": 1, "componentType": 5121, "normalized": true, "count": 3, "type": "VEC4"}],
+    "meshes": [{"primitives": [{"attributes": {"WEIGHTS_0": 0, "WEIGHTS_1": 1}}]}]})");
+  std::vector<std::string> buffers = buffer_bytes(doc, set0 + set1);
+  ASSERT_EQ(buffers.size(), 1u);
+  const std::vector<char> changed = normalize_joint_weights(doc, buffers);
+  EXPECT_EQ(changed, std::vector<char>{1});
+  const auto byte = [&](std::size_t i) { return static_cast<int>(static_cast<unsigned char>(buffers[0][i])); };
+  EXPECT_EQ(byte(0) + byte(1) + byte(12), 255);
+  EXPECT_EQ(byte(0), 127);
+  EXPECT_EQ(byte(1), 64);
+  EXPECT_EQ(byte(12), 64);
+  EXPECT_EQ(byte(4), 255);
+  for (int i = 8; i < 12; ++i) EXPECT_EQ(byte(i), 0);
+  EXPECT_FALSE(doc["accessors"][0].contains("min"));
+  // Already normalized: nothing changes.
+  EXPECT_EQ(normalize_joint_weights(doc, buffers), std::vector<char>{0});
 }
 
 }  // namespace
