@@ -8,7 +8,9 @@
 //      SKETCHLIFT_GESTURE_KNOWN_SCALE=1 also passes the true camera.scale.
 //      SKETCHLIFT_GESTURE_MATCHED=1 sets CostOptions::matched_contours (bone contours from
 //      the matched samples, thesis 5.5.3); SKETCHLIFT_GESTURE_TANGENT=N sets
-//      SolutionSpaceOptions::max_contour_candidates.
+//      SolutionSpaceOptions::max_contour_candidates; SKETCHLIFT_GESTURE_ESCAPE=N sets
+//      SolutionSpaceOptions::max_escaping_rays (-1: no enclosure filter);
+//      SKETCHLIFT_GESTURE_MCHAIN=0/1 sets CostOptions::matched_chains.
 //      SKETCHLIFT_GESTURE_STAGES=1 adds the stage measures against the ground truth (all as
 //      fractions of the height unless named otherwise):
 //        t2d_err3d      3D error of pose_3d fed the TRUE 2D joints (fitted view, true scale)
@@ -308,6 +310,10 @@ void run_case(benchmark::State& state, const std::string& file, const std::strin
   gesture::PoseFromGestureOptions options;
   if (std::getenv("SKETCHLIFT_GESTURE_KNOWN_SCALE")) options.scale = truth.fit.view.scale;
   if (std::getenv("SKETCHLIFT_GESTURE_MATCHED")) options.costs.matched_contours = true;
+  if (const char* k = std::getenv("SKETCHLIFT_GESTURE_MCHAIN"))
+    options.costs.matched_chains = std::atoi(k) != 0;
+  if (const char* k = std::getenv("SKETCHLIFT_GESTURE_ESCAPE"))
+    options.space.max_escaping_rays = std::atoi(k);
   if (const char* k = std::getenv("SKETCHLIFT_GESTURE_TANGENT"))
     options.space.max_contour_candidates = std::atoi(k);
   gesture::PoseFromGesture result;

@@ -34,6 +34,26 @@ double circle_alignment(const CostContext& c, const Vec2& centre, double r, bool
   return 1.0 - fraction;
 }
 
+void set_matched_chains(const ContourSamples& cs, Candidate& c) {
+  c.chains.clear();
+  for (int k : c.aligned) c.chains.push_back(cs.samples[k].chain);
+  if (c.sample >= 0) c.chains.push_back(cs.samples[c.sample].chain);
+  std::sort(c.chains.begin(), c.chains.end());
+  c.chains.erase(std::unique(c.chains.begin(), c.chains.end()), c.chains.end());
+}
+
+namespace {
+
+bool share_chain(const std::vector<int>& a, const std::vector<int>& b) {
+  for (size_t x = 0, y = 0; x < a.size() && y < b.size();) {
+    if (a[x] == b[y]) return true;
+    (a[x] < b[y] ? x : y) += 1;
+  }
+  return false;
+}
+
+}  // namespace
+
 bool orientation_violated(const Candidate& a, const Candidate& b) {
   return a.contour >= 0 && a.contour == b.contour && a.side != b.side;
 }
@@ -165,6 +185,9 @@ BoneTerms bone_terms(const CostContext& c, const Candidate& a, const Candidate& 
   const bool shared = a.contour >= 0 && a.contour == b.contour;
   t.conformity = 1.0;
   bool chained = shared || (a.chain >= 0 && a.chain == b.chain);
+  const bool matched_only = !chained && !c.options.matched_contours &&
+                            c.options.matched_chains && share_chain(a.chains, b.chains);
+  chained = chained || matched_only;
   if (c.options.matched_contours) {
     chained = bc.chained;
     // Only across a bridge or a touch: the contour is taken as straight (C_cf = 0).

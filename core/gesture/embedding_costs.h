@@ -25,6 +25,11 @@ struct CostOptions {
   /// trimmed same-stroke segments (the pair closest along the stroke). false: the
   /// originating samples alone decide both.
   bool matched_contours = false;
+  /// true: without matched_contours, C_c's "same contour" test (5.5.3) passes when some
+  /// matched sample of each end-joint (Candidate::chains) lies on one chain, not only the
+  /// two originating samples. Ours (the thesis' bone contours come from the matched
+  /// samples; its C_c from the originating ones).
+  bool matched_chains = true;
   /// With matched_contours, C_c's crossing test: false, the bone's 2D segment against its
   /// own contour segments (thesis 5.5.3: "intersects any of its associated contour
   /// segments"); true, against every stroke (a bone passing under an occluding outline
@@ -66,7 +71,13 @@ struct Candidate {
   int chain = -1;           ///< chain of the originating sample (ContourSample::chain), -1 grid
   double unary = 1.0;       ///< C(i, P), eq. 5.1 (1 for grid locations)
   std::vector<int> aligned; ///< contour samples aligned with the circle (the set S of 5.5.2)
+  /// Chains of the matched samples (aligned plus the originating one), sorted, unique:
+  /// set by set_matched_chains.
+  std::vector<int> chains;
 };
+
+/// Fills c.chains from c.aligned and c.sample.
+void set_matched_chains(const ContourSamples& samples, Candidate& c);
 
 /// Everything the costs read from the drawing.
 struct CostContext {
@@ -98,7 +109,8 @@ bool orientation_violated(const Candidate& a, const Candidate& b);
 ///  - C_cf: conformity of the contour between the originating samples when they lie on one
 ///    stroke, 1 - exp(-(L_c - L)^2 / 2 sigma^2) (arc length vs chord); 0 across a bridge
 ///    (the bridge is straight); 1 without a shared contour.
-///  - C_c: 1 when the bone crosses a stroke or its end-joints share no contour.
+///  - C_c: 1 when the bone crosses a stroke or its end-joints share no contour (with
+///    CostOptions::matched_chains: no chain holds a matched sample of each).
 /// With CostOptions::matched_contours "shared contour" and the conformity segment come from
 /// the matched samples (bone_contour); otherwise from the two originating samples.
 double bone_cost(const CostContext& c, const Candidate& a, const Candidate& b, double length);

@@ -33,6 +33,7 @@ Embedding refine_embedding(const EmbeddingInput& input, const Embedding& start,
         if (moved.sample >= 0)
           moved.unary = circle_alignment(input.costs, moved.position, moved.radius, s.terminal(i),
                                          &moved.aligned);
+        set_matched_chains(*input.costs.samples, moved);
         std::vector<Candidate> joints = e.joints;
         joints[i] = std::move(moved);
         const double energy = matching_energy(input, joints);

@@ -51,6 +51,17 @@ std::vector<Candidate> grid_candidates(const ContourSamples& cs, double radius, 
 
 }  // namespace
 
+int escaping_rays(const CostContext& costs, const Vec2& p, int rays) {
+  const ContourSamples& cs = *costs.samples;
+  const double reach = cs.diagonal + 2 * cs.epsilon;
+  int out = 0;
+  for (int k = 0; k < rays; ++k) {
+    const double t = 2.0 * M_PI * (k + 0.5) / rays;
+    if (!costs.strokes->ray_crosses(p, Vec2(std::cos(t), std::sin(t)), reach)) ++out;
+  }
+  return out;
+}
+
 std::vector<NodeCandidates> solution_space(const CostContext& costs,
                                            const GestureSkeleton& skeleton,
                                            const std::vector<JointRadius>& radii_px,
@@ -74,6 +85,7 @@ std::vector<NodeCandidates> solution_space(const CostContext& costs,
           c.contour = cs.samples[i].contour;
           c.chain = cs.samples[i].chain;
           c.unary = circle_alignment(costs, c.position, r, terminal, &c.aligned);
+          set_matched_chains(cs, c);
           if (c.unary < 1.0) tangent.push_back(std::move(c));
         }
     }
@@ -97,7 +109,11 @@ std::vector<NodeCandidates> solution_space(const CostContext& costs,
           near = true;
           break;
         }
-      if (!near) nc.list.push_back(std::move(c));
+      if (near) continue;
+      if (options.max_escaping_rays >= 0 &&
+          escaping_rays(costs, c.position, options.enclosure_rays) > options.max_escaping_rays)
+        continue;
+      nc.list.push_back(std::move(c));
     }
     nc.grid_begin = static_cast<int>(nc.list.size());
     for (Candidate& g : grid_candidates(cs, radii_px[node].radius, options.max_grid_candidates))

@@ -29,7 +29,18 @@ struct SolutionSpaceOptions {
   /// contour and side, the one whose sample lies nearer a curvature extremum is kept
   /// (cost decides first). Ours (the thesis compares aligned sets).
   double consolidate_fraction = 2.0;
+  /// A tangent location from which more than this many of `enclosure_rays` rays reach the
+  /// drawing's bounding box without crossing a stroke lies outside the drawn figure and is
+  /// dropped before the cap; negative keeps every location. Ours: 5.5.3 expects bones
+  /// inside the body parts they anchor, so their joints lie inside the figure; a location
+  /// on the outer side of a silhouette only takes a place under max_contour_candidates.
+  int max_escaping_rays = 2;
+  int enclosure_rays = 16;
 };
+
+/// Number of the `rays` evenly spaced rays from `p` that leave the drawing's bounding box
+/// (extended by epsilon) without crossing any stroke.
+int escaping_rays(const CostContext& costs, const Vec2& p, int rays);
 
 /// Potential locations of one embedded joint; tangent ones first, then the grid.
 struct NodeCandidates {

@@ -159,6 +159,7 @@ TEST(BoneCost, MatchedSamplesJoinTheTwoOutlinesOfOneLimb) {
   // From the originating samples alone the bone shares no contour: C_c = C_cf = 1, E = 1.
   CostContext originating = f.c;
   originating.options.matched_contours = false;
+  originating.options.matched_chains = false;
   const BoneTerms alone = bone_terms(originating, elbow, wrist, length);
   EXPECT_EQ(alone.consistency, 1.0);
   EXPECT_NEAR(alone.total, 1.0, 1e-12);
@@ -173,6 +174,63 @@ TEST(BoneCost, MatchedSamplesJoinTheTwoOutlinesOfOneLimb) {
   EXPECT_GE(across.segments[0].arc, 2 * s.epsilon);
   EXPECT_TRUE(orientation_violated(f.c, elbow, outside, across));
   EXPECT_TRUE(std::isinf(bone_cost(f.c, elbow, outside, (outside.position - elbow.position).norm())));
+}
+
+TEST(BoneCost, MatchedChainsMakeTheTwoOutlinesOfOneLimbOneContour) {
+  // The limb of the test above: two parallel outlines 100 apart, the elbow's circle
+  // (radius 50) tangent to the upper one, the wrist's to the lower one. With
+  // matched_chains the originating samples keep deciding orientation and conformity, but
+  // C_c asks whether the matched samples share a chain: both circles touch both outlines.
+  Drawing d;
+  d.strokes.push_back({Vec2(0, 0), Vec2(300, 0)});
+  d.closed.push_back(false);
+  d.strokes.push_back({Vec2(0, 100), Vec2(300, 100)});
+  d.closed.push_back(false);
+  Fixture f(d);
+  const ContourSamples& s = f.samples;
+  auto tangent = [&](int stroke, double x) {
+    int best = s.stroke_samples[stroke][0];
+    for (int k : s.stroke_samples[stroke])
+      if (std::abs(s.samples[k].point.x() - x) < std::abs(s.samples[best].point.x() - x)) best = k;
+    Candidate c;
+    c.sample = best;
+    c.side = s.samples[best].normal.y() * (stroke == 0 ? 1 : -1) > 0 ? 1 : -1;
+    c.contour = s.samples[best].contour;
+    c.chain = s.samples[best].chain;
+    c.radius = 50;
+    c.position = s.samples[best].point + c.side * 50.0 * s.samples[best].normal;
+    c.unary = circle_alignment(f.c, c.position, c.radius, false, &c.aligned);
+    set_matched_chains(s, c);
+    return c;
+  };
+  const Candidate elbow = tangent(0, 75), wrist = tangent(1, 225);
+  ASSERT_NE(elbow.chain, wrist.chain);
+  EXPECT_EQ(elbow.chains, (std::vector<int>{s.stroke_chain[0], s.stroke_chain[1]}));
+  EXPECT_EQ(wrist.chains, elbow.chains);
+  const double length = (elbow.position - wrist.position).norm();
+  f.c.options.matched_chains = false;  // the originating samples alone: no shared contour
+  EXPECT_NEAR(bone_terms(f.c, elbow, wrist, length).total, 1.0, 1e-12);
+  f.c.options.matched_chains = true;  // the default
+  const BoneTerms t = bone_terms(f.c, elbow, wrist, length);
+  EXPECT_EQ(t.consistency, 0.0);
+  EXPECT_EQ(t.conformity, 0.0);  // across two strokes: straight, as across a touch
+  EXPECT_NEAR(t.total, 0.0, 1e-12);
+  // A wrist on a third stroke far below matches neither outline: still C_c = 1.
+  d.strokes.push_back({Vec2(0, 400), Vec2(300, 400)});
+  d.closed.push_back(false);
+  Fixture g(d);
+  Candidate far;
+  far.sample = g.samples.stroke_samples[2][5];
+  far.side = 1;
+  far.contour = g.samples.samples[far.sample].contour;
+  far.chain = g.samples.samples[far.sample].chain;
+  far.radius = 50;
+  far.position = g.samples.samples[far.sample].point - 50.0 * Vec2::UnitY();
+  far.unary = circle_alignment(g.c, far.position, far.radius, false, &far.aligned);
+  set_matched_chains(g.samples, far);
+  Candidate e2 = elbow;
+  set_matched_chains(g.samples, e2);
+  EXPECT_EQ(bone_terms(g.c, e2, far, (far.position - e2.position).norm()).consistency, 1.0);
 }
 
 TEST(BoneCost, MatchedOrientationAcceptsABoneUnderAnOccludingOutline) {
