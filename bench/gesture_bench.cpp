@@ -11,6 +11,9 @@
 //      SolutionSpaceOptions::max_contour_candidates; SKETCHLIFT_GESTURE_ESCAPE=N sets
 //      SolutionSpaceOptions::max_escaping_rays (-1: no enclosure filter);
 //      SKETCHLIFT_GESTURE_MCHAIN=0/1 sets CostOptions::matched_chains.
+//      SKETCHLIFT_GESTURE_SYMMETRY=W, _CONTACT=W, _SMOOTH=W set the Pose3dOptions weights
+//      of the 5.7 regularities (symmetry_weight, contact_weight, smooth_weight);
+//      SKETCHLIFT_GESTURE_SYMMETRY_DEG=D sets symmetry_degrees.
 //      SKETCHLIFT_GESTURE_STAGES=1 adds the stage measures against the ground truth (all as
 //      fractions of the height unless named otherwise):
 //        t2d_err3d      3D error of pose_3d fed the TRUE 2D joints (fitted view, true scale)
@@ -125,6 +128,10 @@ void lifting_measures(benchmark::State& state, const StageCase& c) {
   } catch (const Error&) {
     in.forward = Vec3::UnitZ();
   }
+  std::vector<double> radius;
+  const std::vector<gesture::JointRadius> r = gesture::joint_radii(c.rig, c.options.radii);
+  for (int n = 0; n < s.nodes(); ++n) radius.push_back(r[s.node_joint[n]].radius * scale);
+  in.radius = radius;
   auto err3d = [&](const gesture::Pose3dInput& x) {
     return eval::joint_error(gesture::solve_pose_3d(x, c.options.pose).positions, c.truth.joints,
                              c.height).mean;
@@ -134,9 +141,6 @@ void lifting_measures(benchmark::State& state, const StageCase& c) {
   state.counters["t2d_err3d"] = err3d(in);
   // The depth orders read off the drawing with the true 2D joints, checked against the
   // true depths (intra-part orders have two terms, the others four).
-  std::vector<double> radius;
-  const std::vector<gesture::JointRadius> r = gesture::joint_radii(c.rig, c.options.radii);
-  for (int n = 0; n < s.nodes(); ++n) radius.push_back(r[s.node_joint[n]].radius * scale);
   gesture::Pose3dInput ordered = in;
   ordered.orders = gesture::depth_orders(
       sketch::find_junctions(c.drawing), c.drawing, s, c.true2d, radius,
@@ -316,6 +320,10 @@ void run_case(benchmark::State& state, const std::string& file, const std::strin
     options.space.max_escaping_rays = std::atoi(k);
   if (const char* k = std::getenv("SKETCHLIFT_GESTURE_TANGENT"))
     options.space.max_contour_candidates = std::atoi(k);
+  if (const char* k = std::getenv("SKETCHLIFT_GESTURE_SYMMETRY")) options.pose.symmetry_weight = std::atof(k);
+  if (const char* k = std::getenv("SKETCHLIFT_GESTURE_SYMMETRY_DEG")) options.pose.symmetry_degrees = std::atof(k);
+  if (const char* k = std::getenv("SKETCHLIFT_GESTURE_CONTACT")) options.pose.contact_weight = std::atof(k);
+  if (const char* k = std::getenv("SKETCHLIFT_GESTURE_SMOOTH")) options.pose.smooth_weight = std::atof(k);
   gesture::PoseFromGesture result;
   for (auto _ : state) {
     result = gesture::pose_from_gesture(rig, drawing, options, Deadline(60));

@@ -41,15 +41,113 @@ struct Bone {
   double w_v = 1.0;     ///< eq. 5.7
 };
 
+/// A mirror pair of bones (indices into Setup::bones) and the nodes whose difference is the
+/// normal of their symmetry plane (the roots of the two mirror subtrees).
+struct MirrorBones {
+  int a = 0, b = 0;
+  int plane_a = 0, plane_b = 0;
+};
+
+/// Two non-adjacent nodes whose drawn circles touch: |z_i - z_j| <= bound.
+struct Contact {
+  int i = 0, j = 0;
+  double bound = 0.0;
+};
+
+/// A joint attracted toward its limb's 2D spline: x(node) - x(base) -> offset.
+struct SplineTarget {
+  int node = 0, base = 0;
+  Vec2 offset = Vec2::Zero();
+  double weight = 0.0;
+};
+
 /// The problem's fixed data: bones, parallel pairs, variables.
 struct Setup {
   std::vector<Bone> bones;
   std::vector<std::pair<int, int>> parallel;  ///< indices into bones
+  std::vector<MirrorBones> mirror;            ///< candidate symmetric pairs
+  std::vector<MirrorBones> symmetric;         ///< detected in 3D, enforced (post-process)
+  std::vector<Contact> contacts;
+  std::vector<SplineTarget> spline;
   std::vector<int> var;                       ///< node -> first variable, -1 when not rotated
   std::vector<std::vector<int>> ancestors;    ///< node -> strict ancestors (all rotated)
   int variables = 0;
   double mean_length = 1.0;
 };
+
+/// Mirror bone pairs from the skeleton's mirror-symmetric subtrees (5.5.4), each with the
+/// roots of its subtrees as the plane's normal; subtrees nested in a mirrored limb (fingers
+/// of one hand) are skipped. The roots' own bones define the plane and are not paired.
+void add_mirror_pairs(const GestureSkeleton& s, Setup& st) {
+  std::vector<char> mirrored(s.nodes(), 0);
+  for (const auto& g : s.symmetric_groups)
+    for (auto [a, b] : g) mirrored[a] = mirrored[b] = 1;
+  for (const auto& g : s.symmetric_groups) {
+    if (g.empty()) continue;
+    const auto [ra, rb] = g.front();
+    const int p = s.node_parent[ra];
+    if (p >= 0 && mirrored[p]) continue;
+    for (size_t k = 1; k < g.size(); ++k) st.mirror.push_back({g[k].first - 1, g[k].second - 1, ra, rb});
+  }
+}
+
+/// Contacts (5.7): nodes more than two bones apart (not mirror partners, whose overlap in a
+/// side view is an occlusion) whose drawn circles overlap may differ in depth by no more
+/// than keeps them touching: |z_i - z_j| <= sqrt((r_i + r_j)^2 - d_2D^2).
+void add_contacts(const Pose3dInput& in, Setup& st) {
+  const GestureSkeleton& s = *in.skeleton;
+  std::vector<int> partner(s.nodes(), -1);
+  for (const auto& g : s.symmetric_groups)
+    for (auto [a, b] : g) { partner[a] = b; partner[b] = a; }
+  auto near_in_tree = [&](int i, int j) {
+    const int pi = s.node_parent[i], pj = s.node_parent[j];
+    if (pi == j || pj == i || (pi >= 0 && pi == pj)) return true;
+    return (pi >= 0 && s.node_parent[pi] == j) || (pj >= 0 && s.node_parent[pj] == i);
+  };
+  for (int i = 0; i < s.nodes(); ++i)
+    for (int j = i + 1; j < s.nodes(); ++j) {
+      if (partner[i] == j || near_in_tree(i, j)) continue;
+      const double r = in.radius[i] + in.radius[j];
+      const double d = (in.embedding[i] - in.embedding[j]).norm();
+      if (d < r) st.contacts.push_back({i, j, std::sqrt(r * r - d * d)});
+    }
+}
+
+/// Smoothness (5.7, after Guay et al.): each limb (a branchless chain from the root or a
+/// branch node to a leaf or the next branch node, at least 4 nodes) gets a least-squares
+/// quadratic x(t), y(t) over its normalised 2D chord length; when every joint lies within
+/// half its radius of it, the joints are attracted to their spline locations (relative to
+/// the chain's first node, since the pose is found up to translation).
+void add_spline_targets(const Pose3dInput& in, const Pose3dOptions& o, Setup& st) {
+  const GestureSkeleton& s = *in.skeleton;
+  const double w = o.smooth_weight / (st.mean_length * st.mean_length);
+  for (int c0 = 0; c0 < s.nodes(); ++c0) {
+    if (c0 != s.root && s.node_children[c0].size() < 2) continue;
+    for (int first : s.node_children[c0]) {
+      std::vector<int> chain{c0, first};
+      while (s.node_children[chain.back()].size() == 1) chain.push_back(s.node_children[chain.back()][0]);
+      const int m = static_cast<int>(chain.size());
+      if (m < 4) continue;
+      std::vector<double> t(m, 0.0);
+      for (int k = 1; k < m; ++k) t[k] = t[k - 1] + (in.embedding[chain[k]] - in.embedding[chain[k - 1]]).norm();
+      if (t.back() <= 0) continue;
+      Eigen::MatrixXd a(m, 3), b(m, 2);
+      for (int k = 0; k < m; ++k) {
+        const double u = t[k] / t.back();
+        a.row(k) << 1.0, u, u * u;
+        b.row(k) = in.embedding[chain[k]].transpose();
+      }
+      const Eigen::MatrixXd coef = a.colPivHouseholderQr().solve(b);
+      const Eigen::MatrixXd fit = a * coef;
+      bool close = true;
+      for (int k = 0; k < m && close; ++k)
+        close = (fit.row(k).transpose() - in.embedding[chain[k]]).norm() <= 0.5 * in.radius[chain[k]];
+      if (!close) continue;
+      for (int k = 1; k < m; ++k)
+        st.spline.push_back({chain[k], c0, (fit.row(k) - fit.row(0)).transpose(), w});
+    }
+  }
+}
 
 Setup make_setup(const Pose3dInput& in, const Pose3dOptions& o) {
   const GestureSkeleton& s = *in.skeleton;
@@ -90,6 +188,11 @@ Setup make_setup(const Pose3dInput& in, const Pose3dOptions& o) {
       if (p.drawn.norm() < 0.3 * p.length || q.drawn.norm() < 0.3 * q.length) continue;
       if (p.drawn.normalized().dot(q.drawn.normalized()) > cos_par) st.parallel.emplace_back(a, c);
     }
+  add_mirror_pairs(s, st);
+  if (static_cast<int>(in.radius.size()) == s.nodes()) {
+    if (o.contact_weight > 0) add_contacts(in, st);
+    if (o.smooth_weight > 0) add_spline_targets(in, o, st);
+  }
   return st;
 }
 
@@ -107,6 +210,64 @@ double order_value(const DepthOrder& o, const GestureSkeleton& s, const std::vec
   return v;
 }
 
+/// The reflection about the symmetry plane of `m` at the positions `x`.
+Eigen::Matrix3d mirror_of(const MirrorBones& m, const GestureSkeleton& s, const std::vector<Vec3>& x) {
+  const Vec3 n = x[s.node_joint[m.plane_a]] - x[s.node_joint[m.plane_b]];
+  if (n.norm() < 1e-12) return Eigen::Matrix3d::Identity();
+  return Eigen::Matrix3d::Identity() - 2.0 * n.normalized() * n.normalized().transpose();
+}
+
+/// Appends scale * coeff^T d(x_n - x_m)/d(omega) (m < 0: x_n alone) to `terms`.
+void add_diff_terms(const GestureSkeleton& s, const Setup& st, const std::vector<Vec3>& x, int n,
+                    int m, const Eigen::RowVector3d& coeff, double scale, solve::LinearTerms& terms) {
+  auto one = [&](int node, double sign) {
+    const Vec3& xn = x[s.node_joint[node]];
+    for (int a : st.ancestors[node]) {
+      const Eigen::RowVector3d row = coeff * minus_cross(xn - x[s.node_joint[a]]);
+      for (int c = 0; c < 3; ++c)
+        if (row(c) != 0.0) terms.emplace_back(st.var[a] + c, sign * scale * row(c));
+    }
+  };
+  one(n, 1.0);
+  if (m >= 0) one(m, -1.0);
+}
+
+/// The symmetry, contact and smoothness terms of one linearised step (5.7 Regularity).
+void add_regularity(const Pose3dInput& in, const Setup& st, const Pose3dOptions& o,
+                    const std::vector<Vec3>& x, solve::QpBuilder& qp) {
+  const GestureSkeleton& s = *in.skeleton;
+  const Eigen::Matrix3d id = Eigen::Matrix3d::Identity();
+  for (const MirrorBones& m : st.symmetric) {
+    const Bone &p = st.bones[m.a], &q = st.bones[m.b];
+    const Eigen::Matrix3d r = mirror_of(m, s, x);
+    const Vec3 va = x[s.node_joint[p.child]] - x[s.node_joint[p.parent]];
+    const Vec3 vb = x[s.node_joint[q.child]] - x[s.node_joint[q.parent]];
+    const Vec3 diff = va / p.length - r * vb / q.length;
+    for (int k = 0; k < 3; ++k) {
+      solve::LinearTerms terms;
+      add_diff_terms(s, st, x, p.child, p.parent, id.row(k), 1.0 / p.length, terms);
+      add_diff_terms(s, st, x, q.child, q.parent, r.row(k), -1.0 / q.length, terms);
+      qp.add_squared(terms, -diff(k), o.symmetry_weight);
+    }
+  }
+  const double w_l = 1.0 / (st.mean_length * st.mean_length);
+  for (const Contact& c : st.contacts) {
+    const double dz = x[s.node_joint[c.i]].z() - x[s.node_joint[c.j]].z();
+    if (std::abs(dz) <= c.bound) continue;
+    solve::LinearTerms terms;
+    add_diff_terms(s, st, x, c.i, c.j, id.row(2), 1.0, terms);
+    qp.add_squared(terms, std::copysign(c.bound, dz) - dz, o.contact_weight * w_l);
+  }
+  for (const SplineTarget& t : st.spline) {
+    const Vec3 d = x[s.node_joint[t.node]] - x[s.node_joint[t.base]];
+    for (int k = 0; k < 2; ++k) {
+      solve::LinearTerms terms;
+      add_diff_terms(s, st, x, t.node, t.base, id.row(k), 1.0, terms);
+      qp.add_squared(terms, t.offset(k) - d(k), t.weight);
+    }
+  }
+}
+
 double merit(const Pose3dInput& in, const Setup& st, const Pose3dOptions& o,
              const std::vector<Vec3>& x, const std::vector<DepthOrder>& orders) {
   const GestureSkeleton& s = *in.skeleton;
@@ -120,6 +281,16 @@ double merit(const Pose3dInput& in, const Setup& st, const Pose3dOptions& o,
     u[k] = v / b.length;
   }
   for (auto [a, c] : st.parallel) e += o.parallel_weight * (u[a] - u[c]).squaredNorm();
+  for (const MirrorBones& m : st.symmetric)
+    e += o.symmetry_weight * (u[m.a] - mirror_of(m, s, x) * u[m.b]).squaredNorm();
+  const double w_l = 1.0 / (st.mean_length * st.mean_length);
+  for (const Contact& c : st.contacts) {
+    const double dz = x[s.node_joint[c.i]].z() - x[s.node_joint[c.j]].z();
+    const double excess = std::max(0.0, std::abs(dz) - c.bound);
+    e += o.contact_weight * w_l * excess * excess;
+  }
+  for (const SplineTarget& t : st.spline)
+    e += t.weight * ((x[s.node_joint[t.node]] - x[s.node_joint[t.base]]).head<2>() - t.offset).squaredNorm();
   for (const DepthOrder& d : orders) {
     const double gap = std::max(0.0, d.margin - order_value(d, s, x)) / st.mean_length;
     e += o.order_penalty * gap * gap;
@@ -164,6 +335,7 @@ solve::QuadraticProgram step_program(const Pose3dInput& in, const Setup& st, con
       qp.add_squared(terms, -diff(r), o.parallel_weight);
     }
   }
+  add_regularity(in, st, o, x, qp);
   for (int v = 0; v < st.variables; ++v) qp.add_squared({{v, 1.0}}, 0.0, alpha);
   for (const DepthOrder& d : orders) {
     solve::LinearTerms terms;
@@ -228,7 +400,7 @@ Pose3d solve_pose_3d(const Pose3dInput& in, const Pose3dOptions& o, const Deadli
   const rig::Rig& rig = *in.rig;
   if (static_cast<int>(in.embedding.size()) != s.nodes())
     throw InvalidInput("/embedding", "one 2D location per embedded joint is required");
-  const Setup st = make_setup(in, o);
+  Setup st = make_setup(in, o);
   std::vector<DepthOrder> orders = in.orders;
   Pose3d out;
   out.orders = static_cast<int>(orders.size());
@@ -243,51 +415,72 @@ Pose3d solve_pose_3d(const Pose3dInput& in, const Pose3dOptions& o, const Deadli
     x = drawing_positions(in, world);
   }
   double energy = merit(in, st, o, x, orders);
-  double alpha = o.stabilizer;
   solve::SparseInteriorPointOptions step_solver;
   step_solver.tolerance = o.interior_tolerance;
   step_solver.dual_tolerance = o.interior_dual_tolerance;
-  for (int it = 0; it < o.max_iterations && st.variables > 0; ++it) {
-    if (deadline) deadline->check("pose-from-gesture: 3D pose");
-    out.iterations = it + 1;
-    // Without the orders the step is one direct KKT solve; the interior-point method runs,
-    // started at that step, only when it violates a linearised order (the same minimiser
-    // when no order is active).
-    solve::QpSolution sol;
-    try {
-      const solve::QuadraticProgram qp = step_program(in, st, o, x, orders, alpha);
-      solve::QuadraticProgram free = qp;
-      free.inequality.resize(0, st.variables);
-      free.inequality_lower.resize(0);
-      free.inequality_upper.resize(0);
-      sol = solve::solve_qp(free, {}, deadline);
-      if (qp.inequality.rows() > 0 && qp.max_violation(sol.x) > 1e-9) {
-        if (o.interior_point == Pose3dOptions::InteriorPoint::kSparse)
-          sol = solve::solve_qp_sparse_interior_point(qp, step_solver, deadline, &sol.x);
-        else
-          sol = solve::solve_qp(qp, {}, deadline, &sol.x);
+  // One run of linearised steps from `x`, the stabilizer starting at o.stabilizer.
+  auto iterate = [&]() {
+    double alpha = o.stabilizer;
+    for (int it = 0; it < o.max_iterations && st.variables > 0; ++it) {
+      if (deadline) deadline->check("pose-from-gesture: 3D pose");
+      ++out.iterations;
+      // Without the orders the step is one direct KKT solve; the interior-point method
+      // runs, started at that step, only when it violates a linearised order (the same
+      // minimiser when no order is active).
+      solve::QpSolution sol;
+      try {
+        const solve::QuadraticProgram qp = step_program(in, st, o, x, orders, alpha);
+        solve::QuadraticProgram free = qp;
+        free.inequality.resize(0, st.variables);
+        free.inequality_lower.resize(0);
+        free.inequality_upper.resize(0);
+        sol = solve::solve_qp(free, {}, deadline);
+        if (qp.inequality.rows() > 0 && qp.max_violation(sol.x) > 1e-9) {
+          if (o.interior_point == Pose3dOptions::InteriorPoint::kSparse)
+            sol = solve::solve_qp_sparse_interior_point(qp, step_solver, deadline, &sol.x);
+          else
+            sol = solve::solve_qp(qp, {}, deadline, &sol.x);
+        }
+      } catch (const Unsolvable&) {
+        if (orders.empty()) throw;
+        orders.clear();  // contradicting orders: solve by the other cues alone
+        out.orders_dropped = true;
+        energy = merit(in, st, o, x, orders);
+        continue;
       }
-    } catch (const Unsolvable&) {
-      if (orders.empty()) throw;
-      orders.clear();  // contradicting orders: solve by the other cues alone
-      out.orders_dropped = true;
-      energy = merit(in, st, o, x, orders);
-      continue;
+      const auto next_local = apply_step(in, st, local, world, sol.x);
+      const auto next_world = rig::joint_world_transforms(rig, next_local);
+      const auto next_x = drawing_positions(in, next_world);
+      const double next_energy = merit(in, st, o, next_x, orders);
+      if (next_energy <= energy) {
+        local = next_local;
+        world = next_world;
+        x = next_x;
+        energy = next_energy;
+        alpha = std::max(alpha * o.stabilizer_decay, o.min_stabilizer);
+        if (sol.x.cwiseAbs().maxCoeff() < o.step_tolerance) break;
+      } else {
+        alpha *= 4.0;
+        if (alpha > 1e9) break;
+      }
     }
-    const auto next_local = apply_step(in, st, local, world, sol.x);
-    const auto next_world = rig::joint_world_transforms(rig, next_local);
-    const auto next_x = drawing_positions(in, next_world);
-    const double next_energy = merit(in, st, o, next_x, orders);
-    if (next_energy <= energy) {
-      local = next_local;
-      world = next_world;
-      x = next_x;
-      energy = next_energy;
-      alpha = std::max(alpha * o.stabilizer_decay, o.min_stabilizer);
-      if (sol.x.cwiseAbs().maxCoeff() < o.step_tolerance) break;
-    } else {
-      alpha *= 4.0;
-      if (alpha > 1e9) break;
+  };
+  iterate();
+  // The energy that ranks the candidates is the first solve's: symmetry is a post-process.
+  out.energy = merit(in, st, o, x, {});
+  // Symmetry (5.7): detected in 3D, so enforced by a second run from the first pose.
+  if (o.symmetry_weight > 0) {
+    const double cos_sym = std::cos(o.symmetry_degrees * M_PI / 180.0);
+    for (const MirrorBones& m : st.mirror) {
+      const Bone &p = st.bones[m.a], &q = st.bones[m.b];
+      const Vec3 va = x[s.node_joint[p.child]] - x[s.node_joint[p.parent]];
+      const Vec3 vb = mirror_of(m, s, x) * (x[s.node_joint[q.child]] - x[s.node_joint[q.parent]]);
+      if (va.normalized().dot(vb.normalized()) > cos_sym) st.symmetric.push_back(m);
+    }
+    out.symmetric = static_cast<int>(st.symmetric.size());
+    if (!st.symmetric.empty()) {
+      energy = merit(in, st, o, x, orders);
+      iterate();
     }
   }
   // Placement: embedded joints centred on the embedding, the nearest joint at depth 0.
@@ -302,7 +495,8 @@ Pose3d solve_pose_3d(const Pose3dInput& in, const Pose3dOptions& o, const Deadli
   out.local = std::move(local);
   out.positions.reserve(x.size());
   for (const Vec3& p : x) out.positions.push_back(p + out.view.offset);
-  out.energy = merit(in, st, o, x, {});
+  out.contacts = static_cast<int>(st.contacts.size());
+  out.smoothed = static_cast<int>(st.spline.size());
   for (const DepthOrder& d : orders)
     if (order_value(d, s, x) < d.margin - 0.01 * st.mean_length) ++out.orders_violated;
   return out;

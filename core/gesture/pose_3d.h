@@ -1,6 +1,7 @@
 // core/gesture/pose_3d.h — the full 3D pose from a 2D embedding (thesis 5.7): joint
 // rotations (twist variables) found from the bind pose by a sequence of linearised
-// quadratic programs with conformity, foreshortening and parallelism terms, depth-order
+// quadratic programs with conformity, foreshortening, parallelism, symmetry, contact and
+// smoothness terms, depth-order
 // inequality constraints and the stabilizer alpha = 200.
 #pragma once
 #include <Eigen/Core>
@@ -32,6 +33,21 @@ struct Pose3dOptions {
   /// Weight of the parallelism term (thesis: enforced strictly; Ours: a strong soft term so
   /// that contradicting pairs cannot make the program infeasible).
   double parallel_weight = 1.0;
+  /// 5.7 symmetry: after the first solve, mirror bone pairs (GestureSkeleton::symmetric_groups,
+  /// the plane's normal through the two mirror subtrees' roots) whose 3D directions are
+  /// mirror images within `symmetry_degrees` are made symmetric by a second solve with the
+  /// soft term symmetry_weight * |u_a - M u_b|^2 (u: unit bone directions, M: the
+  /// reflection). Thesis: "nearly symmetric", then exact; Ours: the angle, and a soft term
+  /// like parallelism.
+  double symmetry_degrees = 15.0;
+  double symmetry_weight = 1.0;
+  /// 5.7 contact: nodes more than two bones apart whose drawn circles (Pose3dInput::radius)
+  /// overlap keep touching in 3D: contact_weight / l_mean^2 * max(0, |dz| - b)^2 with
+  /// b = sqrt((r_i + r_j)^2 - d_2D^2). 0 = off.
+  double contact_weight = 0.0;
+  /// 5.7 smoothness: limbs whose joints lie within half their radius of a quadratic fitted
+  /// to the limb's 2D joints are attracted to it: smooth_weight / l_mean^2 per joint. 0 = off.
+  double smooth_weight = 0.0;
   /// Weight of the depth-order penalty in the step acceptance test (the QP enforces the
   /// linearised constraints exactly). Ours.
   double order_penalty = 100.0;
@@ -65,17 +81,25 @@ struct Pose3dInput {
   std::vector<DepthOrder> orders;
   std::vector<rig::Transform> start; ///< initial local transforms; empty = bind pose
   Vec3 forward = Vec3::UnitZ();      ///< the character's front in the rig's world frame
+  /// Per node, the joint's radius in drawing units (contact and smoothness); empty = those
+  /// two regularities are off.
+  std::vector<double> radius;
 };
 
 struct Pose3d {
   std::vector<rig::Transform> local;  ///< per joint (Rig::joints order), joint-local TRS
   std::vector<Vec3> positions;        ///< per joint, drawing frame
   contour::OrthoView view;            ///< model (posed rig world) -> drawing frame
-  double energy = 0.0;                ///< E_c + E_v + parallelism at the end
+  /// E_c + E_v + parallelism + contact + smoothness at the end of the first solve (before
+  /// the symmetry post-process, so that symmetry does not rank the candidates)
+  double energy = 0.0;
   int iterations = 0;
   int orders = 0;                     ///< depth-order constraints used
   int orders_violated = 0;            ///< of those, violated at the end (by > 1% of a bone)
   bool orders_dropped = false;        ///< the constrained program was infeasible: solved without
+  int symmetric = 0;                  ///< mirror bone pairs made symmetric
+  int contacts = 0;                   ///< contact pairs
+  int smoothed = 0;                   ///< joints attracted to their limb's spline
 };
 
 /// Thesis 5.7. Rotations are applied about each embedded joint (its subtree turns rigidly);

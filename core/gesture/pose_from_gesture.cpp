@@ -209,6 +209,7 @@ PoseFromGesture pose_from_gesture(const rig::Rig& rig, const Drawing& drawing,
     in.forward = forward;
     std::vector<double> radius;
     for (const Candidate& c : e.joints) radius.push_back(c.radius);
+    in.radius = radius;
     in.orders = depth_orders(junctions, drawing, skeleton, in.embedding, radius, samples.epsilon, o.orders);
     const std::vector<ViewFit> fits = fit_views(skeleton, in.embedding, out.scale, o.view);
     clock.done("view_fit");
