@@ -38,9 +38,10 @@ struct Pose3dOptions {
   /// mirror images within `symmetry_degrees` are made symmetric by a second solve with the
   /// soft term symmetry_weight * |u_a - M u_b|^2 (u: unit bone directions, M: the
   /// reflection). Thesis: "nearly symmetric", then exact; Ours: the angle, and a soft term
-  /// like parallelism.
+  /// like parallelism. Off by default (0): on the ground truth it made more poses worse
+  /// than better (docs/design/gesture.md "Regularities").
   double symmetry_degrees = 15.0;
-  double symmetry_weight = 1.0;
+  double symmetry_weight = 0.0;
   /// 5.7 contact: nodes more than two bones apart whose drawn circles (Pose3dInput::radius)
   /// overlap keep touching in 3D: contact_weight / l_mean^2 * max(0, |dz| - b)^2 with
   /// b = sqrt((r_i + r_j)^2 - d_2D^2). 0 = off.

@@ -129,7 +129,8 @@ rig::Rig two_legs() {
 
 // Thesis 5.7 symmetry: two mirror legs drawn nearly symmetric (thighs foreshortened to 70%
 // and 80% of their length) are nearly mirror images after the first solve, so the second
-// solve makes them exact mirror images: equal depth changes along both thighs.
+// solve makes them mirror images: equal depth changes along both thighs
+// (Pose3dOptions::symmetry_weight 1; off by default).
 TEST(Pose3d, SymmetryEqualisesMirrorLimbDepths) {
   const rig::Rig rig = two_legs();
   const GestureSkeleton s = gesture_skeleton(rig);
@@ -164,9 +165,9 @@ TEST(Pose3d, SymmetryEqualisesMirrorLimbDepths) {
   auto thigh_dz = [&](const Pose3d& p, int hip, int knee) {
     return p.positions[s.node_joint[knee]].z() - p.positions[s.node_joint[hip]].z();
   };
-  Pose3dOptions off;
-  off.symmetry_weight = 0.0;
-  const Pose3d a = solve_pose_3d(in, off), b = solve_pose_3d(in);
+  Pose3dOptions off, on;
+  on.symmetry_weight = 1.0;
+  const Pose3d a = solve_pose_3d(in, off), b = solve_pose_3d(in, on);
   const double off_a = thigh_dz(a, hip_a, knee_a), off_b = thigh_dz(a, hip_b, knee_b);
   const double on_a = thigh_dz(b, hip_a, knee_a), on_b = thigh_dz(b, hip_b, knee_b);
   // Measured: thigh depth changes -92.5 / -81.9 without the term, -89.5 / -86.9 with it.
