@@ -135,6 +135,46 @@ TEST(PartSegmentation, CrossingRaysAreRotatedOffTheOtherLeg) {
   EXPECT_EQ(bone_near(seg, scene.drawing, 0, {80, 40}), hip_l);
 }
 
+/// A torso (x 70..130, y 40..200) with an arm hanging against its right side, as a
+/// renderer outlines it (CesiumMan standing): one closed stroke whose right side is the
+/// arm's outer outline (x 162..166, y 50..180); the arm's inner side and the torso's right
+/// side touch and are not drawn down to y 135, where a gap opens between forearm and hip.
+/// Bones: 0 lower torso (hip -> chest), 1 chest (chest -> neck), 2 clavicle, 3 upper arm,
+/// 4 forearm. The chest is nearer the viewer than the arm, so its rays come first.
+testing::Scene arm_against_torso() {
+  testing::Scene s;
+  testing::add(s.drawing,
+               {{70, 40}, {135, 40}, {162, 50}, {166, 180}, {140, 180}, {135, 135}, {130, 135},
+                {130, 200}, {70, 200}},
+               true);
+  s.joints = {testing::joint("hip", "", 100, 195, 72), testing::joint("chest", "hip", 100, 120, 63),
+              testing::joint("neck", "chest", 100, 50, 61), testing::joint("shoulder", "neck", 135, 50, 61),
+              testing::joint("elbow", "shoulder", 145, 120, 67), testing::joint("hand", "elbow", 152, 175, 66)};
+  return s;
+}
+
+TEST(PartSegmentation, ArmHangingAgainstTheTorsoKeepsItsOuterOutline) {
+  // The chest's rays to the right cross the arm's bones before they reach the arm's outer
+  // outline: that outline lies beyond the deeper arm bone and is the arm's, though the
+  // chest is nearer the viewer and traversed first.
+  const testing::Scene scene = arm_against_torso();
+  const Skeleton s = make_skeleton(scene.joints);
+  const PartSegmentation seg = segment_parts(scene.drawing, s);
+  const int lower = 0, chest = 1, upper_arm = 3, forearm = 4;
+  for (double y : {70.0, 90.0, 110.0})
+    EXPECT_EQ(bone_near(seg, scene.drawing, 0, {165, y}), upper_arm) << y;
+  for (double y : {140.0, 160.0})
+    EXPECT_EQ(bone_near(seg, scene.drawing, 0, {166, y}), forearm) << y;
+  EXPECT_EQ(bone_near(seg, scene.drawing, 0, {150, 180}), forearm);
+  // The torso keeps its left side and its right side below the gap.
+  for (double y : {60.0, 100.0})
+    EXPECT_EQ(bone_near(seg, scene.drawing, 0, {70, y}), chest) << y;
+  for (double y : {150.0, 180.0}) {
+    EXPECT_EQ(bone_near(seg, scene.drawing, 0, {70, y}), lower) << y;
+    EXPECT_EQ(bone_near(seg, scene.drawing, 0, {130, y}), lower) << y;
+  }
+}
+
 TEST(PartSegmentation, StrokeFarFromEveryBoneIsNamed) {
   testing::Scene scene = testing::straight_arm();
   testing::add(scene.drawing, {{40, 400}, {200, 400}}, false);
@@ -147,5 +187,17 @@ TEST(PartSegmentation, StrokeFarFromEveryBoneIsNamed) {
   }
 }
 
+TEST(PartSegmentationDebug, Dump) {
+  const testing::Scene scene = arm_against_torso();
+  const Skeleton s = make_skeleton(scene.joints);
+  const PartSegmentation seg = segment_parts(scene.drawing, s);
+  const std::vector<double> arc = geometry::arc_lengths(scene.drawing.strokes[0], true);
+  for (const ContourPiece& p : seg.pieces) {
+    const Vec2 a = geometry::point_at(scene.drawing.strokes[0], arc, p.from * arc.back(), true);
+    const Vec2 b = geometry::point_at(scene.drawing.strokes[0], arc, p.to * arc.back(), true);
+    printf("bone %d side %s  (%.0f,%.0f)-(%.0f,%.0f)\n", p.bone, side_name(p.side), a.x(), a.y(), b.x(), b.y());
+  }
+  printf("restarts %d rotated %d\n", seg.restarts, seg.rotated_rays);
+}
 }  // namespace
 }  // namespace sketchlift::canvas
