@@ -229,54 +229,17 @@ class Labeler {
   /// farther than plausible_factor times the bone's mean hit distance so far is no hit:
   /// the ray has left the part through an occluded gap (Ours; it keeps a lone far hit,
   /// scenario E, from claiming another part's outline).
-  ///
-  ///
-  /// The ray stops where it crosses the 2D segment of a bone lying beside its own one (depth
-  /// within beside_degrees of the drawing plane), past beside_margin: a contour beyond that
-  /// bone, with no contour between, outlines the crossed bone's part (an arm hanging against
-  /// the torso hides the torso's side; its outer outline is the arm's). A crossed bone much
-  /// nearer or deeper does not stop it: one part occludes the other (thesis 4.3, "2D to 3D
-  /// proximity"). Ours.
   std::optional<Hit> cast(const Vec2& o, const Vec2& dir, int bone) const {
     double reach = o_.ray_reach * diagonal_;
     if (hit_count_[bone] >= 2)
       reach = std::min(reach, o_.plausible_factor * hit_sum_[bone] / hit_count_[bone]);
-    const double crossing = beside_bone_crossing(o, dir.normalized(), bone);
     for (const geometry::PolylineHit& h : index_.ray_hits(o, dir.normalized(), reach)) {
-      if (h.t > crossing * (1 + o_.beside_margin)) break;
       if (is_taboo(bone, h.polyline, h.s)) continue;
       const int k = sample_at(h.polyline, h.s);
       if (foreign(h.polyline, k, bone)) continue;
       return Hit{h.polyline, k, h.s, h.t, h.point};
     }
     return std::nullopt;
-  }
-
-  /// Depth of bone `bone` at the point of its 2D segment nearest to p.
-  double depth_at(int bone, const Vec2& p) const {
-    const Vec3 h = s_.head(bone), t = s_.tail(bone);
-    const Vec2 ab = (t - h).head<2>();
-    const double l2 = ab.squaredNorm();
-    const double f = l2 > 0 ? std::clamp((p - h.head<2>()).dot(ab) / l2, 0.0, 1.0) : 0.5;
-    return h.z() * (1 - f) + t.z() * f;
-  }
-
-  /// Distance along the ray from o (unit dir, cast from bone `bone`) to its first crossing of
-  /// a bone whose depth there differs from `bone`'s at o by at most tan(beside_degrees)
-  /// times that distance; infinity when it crosses none.
-  double beside_bone_crossing(const Vec2& o, const Vec2& dir, int bone) const {
-    const double eps = 1e-6 * diagonal_;
-    const double z0 = depth_at(bone, o);
-    double first = std::numeric_limits<double>::infinity();
-    for (int b = 0; b < s_.bone_count(); ++b) {
-      if (b == bone) continue;
-      const Vec2 a = s_.head(b).head<2>(), c = s_.tail(b).head<2>();
-      const std::optional<geometry::RayHit> h = geometry::ray_segment(o, dir, a, c);
-      if (!h || h->t <= eps || h->t >= first) continue;
-      const double dz = depth_at(b, o + h->t * dir) - z0;
-      if (std::abs(dz) <= h->t * std::tan(o_.beside_degrees * kPi / 180.0)) first = h->t;
-    }
-    return first;
   }
 
   /// True when the ray piece from o along unit dir up to distance t crosses another bone's

@@ -44,13 +44,6 @@ struct SegmentationOptions {
   /// steps of this many degrees (thesis 4.3 "rotation of crossing rays"). Ours.
   double rotation_step_degrees = 5.0;
   double max_rotation_degrees = 60.0;  ///< ... at most this far. Ours.
-  /// A ray stops where it crosses another bone that lies beside its own one: seen from
-  /// the ray's origin, less than this many degrees out of the drawing plane (its depth
-  /// differs by at most tan(angle) times the 2D distance). Ours.
-  double beside_degrees = 10.0;
-  /// ... unless its contour lies beyond that bone by less than this fraction of the
-  /// distance to it (the bone's end inside our outline, as a shoulder in the torso's). Ours.
-  double beside_margin = 0.5;
   int max_restarts = 100;            ///< taboo-list restarts before giving up on consistency. Ours.
 };
 
