@@ -187,17 +187,5 @@ TEST(PartSegmentation, StrokeFarFromEveryBoneIsNamed) {
   }
 }
 
-TEST(PartSegmentationDebug, Dump) {
-  const testing::Scene scene = arm_against_torso();
-  const Skeleton s = make_skeleton(scene.joints);
-  const PartSegmentation seg = segment_parts(scene.drawing, s);
-  const std::vector<double> arc = geometry::arc_lengths(scene.drawing.strokes[0], true);
-  for (const ContourPiece& p : seg.pieces) {
-    const Vec2 a = geometry::point_at(scene.drawing.strokes[0], arc, p.from * arc.back(), true);
-    const Vec2 b = geometry::point_at(scene.drawing.strokes[0], arc, p.to * arc.back(), true);
-    printf("bone %d side %s  (%.0f,%.0f)-(%.0f,%.0f)\n", p.bone, side_name(p.side), a.x(), a.y(), b.x(), b.y());
-  }
-  printf("restarts %d rotated %d\n", seg.restarts, seg.rotated_rays);
-}
 }  // namespace
 }  // namespace sketchlift::canvas
