@@ -57,9 +57,26 @@ std::string response_json(const quad::Quadrangulation& q, double solve_ms, bool 
       cycle["problem"] = c.problem;
     }
     if (c.fallback_layout) cycle["fallback_layout"] = true;
+    if (c.t_junctions > 0) cycle["t_junctions"] = c.t_junctions;
     cycles.push_back(std::move(cycle));
   }
   out["cycles"] = std::move(cycles);
+  ojson t_junctions = ojson::array();  // where the mesh keeps T-junctions, and why
+  for (const quad::TJunctionSide& t : q.t_junction_sides) {
+    ojson side;
+    side["cycle"] = t.cycle;
+    side["patch"] = t.patch;
+    side["side"] = t.side;
+    ojson names = ojson::array();
+    for (int cv : t.curves) names.push_back(q.network.curves.at(static_cast<std::size_t>(cv)).id);
+    side["curves"] = std::move(names);
+    side["intervals"] = t.intervals;
+    side["vertices"] = t.vertices;
+    side["reason"] = t.reason;
+    side["problem"] = t.problem;
+    t_junctions.push_back(std::move(side));
+  }
+  out["t_junctions"] = std::move(t_junctions);
   std::size_t quads = 0;
   for (const auto& f : q.mesh.faces) quads += f.size() == 4 ? 1 : 0;
   ojson stats;

@@ -170,6 +170,7 @@ MeshCheck check_mesh(const PolyMesh& mesh, const MeshCheckOptions& options) {
         const double dist = (x - (p + t * d)).norm();
         if (dist <= options.t_junction_tolerance * std::sqrt(len2) + tol) {
           ++r.t_junctions;
+          r.t_junction_vertices.push_back(v);
           break;
         }
       }

@@ -23,6 +23,7 @@ struct MeshCheck {
   int degenerate_faces = 0;     ///< fewer than 3 vertices, a repeated or out-of-range index
   int boundary_loops = 0;       ///< connected components of the boundary edges
   int t_junctions = 0;          ///< boundary vertices lying inside another boundary edge
+  std::vector<int> t_junction_vertices;  ///< those vertices, ascending
   int coincident_vertices = 0;  ///< boundary vertices within tolerance of another one (unwelded)
   int unreferenced_vertices = 0;
   /// Edge-manifold and consistently oriented: every interior edge has exactly 2 faces with

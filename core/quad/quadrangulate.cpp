@@ -370,6 +370,10 @@ struct Pipeline {
   std::vector<char> on_curve;                 ///< per mesh vertex: lies on an input curve
   std::vector<char> violated;                 ///< per constraint: sides left unequal
   std::vector<int> transition_irregular;      ///< per cycle: irregular vertices of its transition patches
+  /// Unequal sides meshed over a resampled side, as mesh_patch() found them; `patch` indexes
+  /// `patches` and `vertices` is empty until report().
+  std::vector<TJunctionSide> unequal_sides;
+  std::vector<Polyline3> unequal_side_points;  ///< per unequal side: the side at input resolution
 
   Pipeline(const CurveNetwork& in, const QuadrangulateOptions& opt, const Deadline& d)
       : input(in), options(opt), deadline(d), timer{opt} {}
@@ -396,6 +400,10 @@ struct Pipeline {
   PatchSides patch_sides(size_t pi) const;
   CoonsBoundary coons_boundary(const PatchSides& sides) const;
   void resample_unequal_sides(size_t pi, PatchSides& sides);
+  void record_unequal_sides(size_t pi, const PatchSides& sides, const std::string& reason);
+  void report_t_junctions(const MeshCheck& check);
+  void report_unshared_t_junctions(const std::vector<char>& attributed);
+  std::vector<int> last_check_t_vertices;  ///< check_mesh's T-junction vertices (report())
   void add_transition_patch(size_t pi, const PatchSides& sides, const TransitionMesh& t);
   void add_grid_patch(size_t pi, const PatchSides& sides);
   void mesh_patch(size_t pi);
@@ -978,8 +986,59 @@ void Pipeline::mesh_patch(size_t pi) {
       return;
     }
   }
+  std::string reason = "transition patches off";
+  if (options.transition_patches) {
+    reason = unequal_u && unequal_v ? "both pairs unequal" : "too few rows";
+    const size_t pair = unequal_u ? 0 : 1;
+    if (reason == "too few rows" && (sides.ids[pair].size() + sides.ids[pair + 2].size()) % 2 != 0)
+      reason = "odd mismatch";
+  }
+  if (unequal_u || unequal_v) record_unequal_sides(pi, sides, reason);
   resample_unequal_sides(pi, sides);
   add_grid_patch(pi, sides);
+}
+
+/// Records each pair of patch pi's opposite sides left unequal (before resample_unequal_sides
+/// meshes its coarser side with the finer count): where it is, its counts and `reason`, why
+/// no transition patch joins the pair (TJunctionSide::reason).
+void Pipeline::record_unequal_sides(size_t pi, const PatchSides& sides, const std::string& reason) {
+  static const std::map<std::string, std::string> why_no_transition = {
+      {"transition patches off", "transition patches are off (QuadrangulateOptions::transition_patches)"},
+      {"both pairs unequal", "no transition patch fits: both pairs of its opposite sides differ"},
+      {"odd mismatch", "no transition patch fits: the difference is odd, and a quad mesh of a disc has an even boundary count"},
+      {"too few rows", "no transition patch fits: the patch has too few rows between the two sides to absorb the difference"},
+  };
+  static const std::map<IntervalMethod, std::string> why_unequal = {
+      {IntervalMethod::optimal, "no interval counts make the opposite sides of every patch equal (the integer program's optimum, thesis 3.3)"},
+      {IntervalMethod::limited, "the integer program stopped on its node limit with them unequal (thesis 3.3)"},
+      {IntervalMethod::greedy, "the greedy interval assignment (solver off) left them unequal"},
+  };
+  const int c = patches[pi].cycle;
+  for (size_t pair = 0; pair < 2; ++pair) {
+    if (!violated[2 * pi + pair]) continue;
+    const size_t a = pair, b = pair + 2;
+    const size_t coarse = sides.ids[a].size() < sides.ids[b].size() ? a : b;
+    TJunctionSide t;
+    t.cycle = c;
+    t.patch = static_cast<int>(pi);
+    t.side = static_cast<int>(coarse);
+    for (const SpanUse& u : patches[pi].sides[coarse]) {
+      const int cv = graph.spans[static_cast<size_t>(u.span)].curve;
+      if (cv >= 0 && std::find(t.curves.begin(), t.curves.end(), cv) == t.curves.end()) t.curves.push_back(cv);
+    }
+    t.intervals = {static_cast<int>(sides.ids[coarse].size()) - 1,
+                   static_cast<int>(std::max(sides.ids[a].size(), sides.ids[b].size())) - 1};
+    t.reason = reason;
+    std::ostringstream msg;
+    msg << "sides " << a << " and " << b << " of a patch of cycle " << c << " have "
+        << sides.ids[a].size() - 1 << " and " << sides.ids[b].size() - 1 << " intervals: "
+        << why_unequal.at(counts.method) << "; " << why_no_transition.at(reason) << ". Side " << coarse
+        << " is meshed with " << t.intervals[1] << " intervals on its own, so its vertices and its neighbour's ("
+        << t.intervals[0] << " intervals) do not match";
+    t.problem = msg.str();
+    unequal_sides.push_back(std::move(t));
+    unequal_side_points.push_back(sides.full[coarse]);
+  }
 }
 
 void Pipeline::tidy_mesh() {
@@ -1038,6 +1097,8 @@ void Pipeline::lay_out_and_mesh(bool even) {
   result.mesh = PolyMesh{};
   result.patches.clear();
   transition_irregular.assign(static_cast<size_t>(n_cycles), 0);
+  unequal_sides.clear();
+  unequal_side_points.clear();
   on_curve.clear();
   for (auto& v : segment_vertices) v.clear();
   collect_breakpoints();
@@ -1157,9 +1218,96 @@ void Pipeline::report() {
   deadline.check("mesh checks");
   const MeshCheck check = check_mesh(result.mesh);
   result.t_junctions = check.t_junctions;
+  report_t_junctions(check);
   result.watertight = check.watertight;
   result.irregular_vertices = irregular;
   result.min_scaled_jacobian = quad_quality(result.mesh).min;
+}
+
+/// The unequal sides of the cycles surfaced (Quadrangulation::t_junction_sides), with the
+/// mesh check's T-junction vertices assigned to the side they lie on (distance to its input
+/// samples within 1e-7 diagonals: both samplings of a side lie on its polyline), and per
+/// cycle their count.
+void Pipeline::report_t_junctions(const MeshCheck& check) {
+  last_check_t_vertices = check.t_junction_vertices;
+  std::vector<int> patch_index(patches.size(), -1);  // into result.patches (dropped cycles removed)
+  int kept = 0;
+  for (size_t pi = 0; pi < patches.size(); ++pi)
+    if (!unsurfaced[static_cast<size_t>(patches[pi].cycle)]) patch_index[pi] = kept++;
+  const double tol = 1e-7 * diagonal;
+  auto on_line = [&](const Vec3& x, const Polyline3& line) {
+    for (size_t i = 0; i + 1 < line.size(); ++i) {
+      const Vec3 d = line[i + 1] - line[i];
+      const double len2 = d.squaredNorm();
+      const double s = len2 > 0 ? std::clamp((x - line[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
+      if ((x - (line[i] + s * d)).norm() <= tol) return true;
+    }
+    return false;
+  };
+  std::vector<std::vector<int>> found(unequal_sides.size());
+  for (int v : check.t_junction_vertices) {
+    const Vec3& x = result.mesh.vertices[static_cast<size_t>(v)];
+    for (size_t k = 0; k < unequal_sides.size(); ++k) {
+      if (patch_index[static_cast<size_t>(unequal_sides[k].patch)] >= 0 && on_line(x, unequal_side_points[k])) {
+        found[k].push_back(v);
+        break;
+      }
+    }
+  }
+  std::vector<char> attributed(result.mesh.vertices.size(), 0);
+  for (const auto& f : found)
+    for (int v : f) attributed[static_cast<size_t>(v)] = 1;
+  for (size_t k = 0; k < unequal_sides.size(); ++k) {
+    TJunctionSide t = unequal_sides[k];
+    if (patch_index[static_cast<size_t>(t.patch)] < 0) continue;
+    t.patch = patch_index[static_cast<size_t>(t.patch)];
+    t.vertices = std::move(found[k]);
+    std::erase_if(t.curves, [&](int cv) { return cv >= static_cast<int>(result.network.curves.size()); });
+    result.cycles[static_cast<size_t>(t.cycle)].t_junctions += static_cast<int>(t.vertices.size());
+    result.t_junction_sides.push_back(std::move(t));
+  }
+  report_unshared_t_junctions(attributed);
+}
+
+/// The mesh check's T-junction vertices on no unequal side, one entry per cycle (the cycle of
+/// the first face using the vertex): boundaries of two cycles that run along each other on
+/// curves they do not share (given cycles are not snapped), so their samplings differ.
+void Pipeline::report_unshared_t_junctions(const std::vector<char>& attributed) {
+  const std::vector<int> face_cycle = face_cycles();
+  std::vector<int> vertex_cycle(result.mesh.vertices.size(), -1);
+  for (size_t f = result.mesh.faces.size(); f-- > 0;)
+    for (int v : result.mesh.faces[f]) vertex_cycle[static_cast<size_t>(v)] = face_cycle[f];
+  std::map<int, TJunctionSide> by_cycle;
+  for (int v : last_check_t_vertices) {
+    if (attributed[static_cast<size_t>(v)] || vertex_cycle[static_cast<size_t>(v)] < 0) continue;
+    TJunctionSide& t = by_cycle[vertex_cycle[static_cast<size_t>(v)]];
+    t.cycle = vertex_cycle[static_cast<size_t>(v)];
+    t.vertices.push_back(v);
+  }
+  const double tol = 1e-7 * diagonal;
+  for (auto& [c, t] : by_cycle) {
+    for (const CurveRef& r : result.network.cycles[static_cast<size_t>(c)]) {
+      const Polyline3& line = result.network.curves[static_cast<size_t>(r.curve)].points;
+      const bool holds = std::any_of(t.vertices.begin(), t.vertices.end(), [&](int v) {
+        const Vec3& x = result.mesh.vertices[static_cast<size_t>(v)];
+        for (size_t i = 0; i + 1 < line.size(); ++i) {
+          const Vec3 d = line[i + 1] - line[i];
+          const double len2 = d.squaredNorm();
+          const double s = len2 > 0 ? std::clamp((x - line[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
+          if ((x - (line[i] + s * d)).norm() <= tol) return true;
+        }
+        return false;
+      });
+      if (holds && std::find(t.curves.begin(), t.curves.end(), r.curve) == t.curves.end()) t.curves.push_back(r.curve);
+    }
+    t.reason = "unshared boundary";
+    t.problem = std::to_string(t.vertices.size()) + " boundary vertices of cycle " + std::to_string(c) +
+                " lie inside a boundary edge of another patch: the two boundaries run along each other on "
+                "curves they do not share (a curve drawn twice, or touching without a junction), so their "
+                "samplings do not match";
+    result.cycles[static_cast<size_t>(c)].t_junctions += static_cast<int>(t.vertices.size());
+    result.t_junction_sides.push_back(std::move(t));
+  }
 }
 
 Quadrangulation quadrangulate_at_scale(const CurveNetwork& input, const QuadrangulateOptions& options,

@@ -25,6 +25,28 @@ struct Patch {
   bool transition = false;
 };
 
+/// Where the mesh keeps T-junctions, and why. Mostly a pair of opposite patch sides meshed with
+/// different interval counts: the interval assignment left them unequal (thesis 3.3) and no
+/// transition patch joins them, so the coarser side is resampled on its own with the finer
+/// count. Otherwise ("unshared boundary", patch and side -1): the T-junctions of one cycle on
+/// no such side.
+struct TJunctionSide {
+  int cycle = -1;
+  int patch = -1;                  ///< index into Quadrangulation::patches
+  int side = -1;                   ///< the coarser side of the patch (side k runs from corner k)
+  std::vector<int> curves;         ///< the network curves it runs along (network.curves indices)
+  std::array<int, 2> intervals{};  ///< {its count as its neighbour meshes it, the finer count}
+  /// Mesh vertices the mesh check finds at T-junctions along it (check_mesh).
+  std::vector<int> vertices;
+  /// Why no transition patch joins the pair, one of: "transition patches off" (the option),
+  /// "both pairs unequal", "odd mismatch" (a quad mesh of a disc has an even boundary count),
+  /// "too few rows" (the rows between the sides absorb less than the difference); or
+  /// "unshared boundary": two cycles' boundaries run along each other on curves they do not
+  /// share (given cycles are not snapped together), so their samplings differ.
+  std::string reason;
+  std::string problem;  ///< the same in a sentence, with the counts and why they differ
+};
+
 /// What the solver decided for one cycle.
 struct CycleReport {
   Cycle curves;                          ///< the cycle as surfaced
@@ -50,6 +72,8 @@ struct CycleReport {
   /// The thesis' layout failed or folded and a fallback layout was used (one patch on the
   /// four sharpest corners, or midpoint subdivision; core/quad/cycle_layout.h).
   bool fallback_layout = false;
+  /// T-junction vertices along its patches' unequal sides (Quadrangulation::t_junction_sides).
+  int t_junctions = 0;
 };
 
 /// The welded quad mesh of the whole network plus its coarse layout.
@@ -64,7 +88,10 @@ struct Quadrangulation {
   /// transition patches (no T-junction; two irregular vertices per template, counted in
   /// irregular_vertices).
   int transition_patches = 0;
-  int t_junctions = 0;
+  int t_junctions = 0;  ///< boundary vertices inside another boundary edge (check_mesh)
+  /// Where the T-junctions are and why, one entry per unequal side; their `vertices` together
+  /// are the t_junctions vertices the mesh check finds on them.
+  std::vector<TJunctionSide> t_junction_sides;
   bool watertight = false;
   int unsurfaced_cycles = 0;  ///< cycles with surfaced == false (never for requested cycles)
   /// Of those, the faces cycle finding traced but did not keep; they come last in `cycles`.

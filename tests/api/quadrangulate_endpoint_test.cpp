@@ -85,6 +85,62 @@ TEST(QuadrangulateEndpoint, FallbackLayoutIsReported) {
   EXPECT_FALSE(square["cycles"][0].contains("fallback_layout"));
 }
 
+/// A polyline from (x0, y0) to (x1, y1) at z = 0, `n` intervals.
+std::string line_curve(const char* id, double x0, double y0, double x1, double y1, int n) {
+  std::string pts;
+  for (int i = 0; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    pts += (i ? "," : "") + std::string("[") + std::to_string(x0 + t * (x1 - x0)) + "," +
+           std::to_string(y0 + t * (y1 - y0)) + ",0]";
+  }
+  return std::string("{\"id\":\"") + id + "\",\"points\":[" + pts + "]}";
+}
+
+TEST(QuadrangulateEndpoint, TJunctionsAreListedWithTheirReason) {
+  // Given cycles are not snapped: square A = [0,1]^2 sits on rectangle B = [0,1.25] x [-1,0],
+  // whose top curve runs under A's bottom without sharing it. At edge_length 0.1, A's bottom
+  // has 10 intervals and B's top 13 (0.096 each): A's samples at x = 0.1 .. 1 lie inside B's
+  // edges and B's at x = 0.096 .. 0.96 inside A's, 20 T-junctions on y = 0, listed per cycle.
+  const std::string body =
+      "{\"curves\":[" + line_curve("a_bottom", 0, 0, 1, 0, 20) + "," + line_curve("a_right", 1, 0, 1, 1, 20) + "," +
+      line_curve("a_top", 1, 1, 0, 1, 20) + "," + line_curve("a_left", 0, 1, 0, 0, 20) + "," +
+      line_curve("b_bottom", 0, -1, 1.25, -1, 25) + "," + line_curve("b_right", 1.25, -1, 1.25, 0, 20) + "," +
+      line_curve("b_top", 1.25, 0, 0, 0, 25) + "," + line_curve("b_left", 0, 0, 0, -1, 20) +
+      "],\"cycles\":[[\"a_bottom\",\"a_right\",\"a_top\",\"a_left\"],[\"b_bottom\",\"b_right\",\"b_top\",\"b_left\"]]"
+      ",\"options\":{\"edge_length\":0.1}}";
+  const auto j = nlohmann::json::parse(quadrangulate_endpoint(body, "application/json", {}).body);
+  const int count = j["stats"]["t_junctions"];
+  EXPECT_EQ(count, 20);
+  EXPECT_FALSE(j["stats"]["watertight"].get<bool>());
+  ASSERT_EQ(j["t_junctions"].size(), 2u);
+  int listed = 0;
+  for (size_t k = 0; k < 2; ++k) {
+    const auto& t = j["t_junctions"][k];
+    EXPECT_EQ(t["cycle"], static_cast<int>(k));
+    EXPECT_EQ(t["reason"], "unshared boundary");
+    EXPECT_EQ(t["patch"], -1);
+    // A's corner (1, 0), inside B's edge, also lies on a_right.
+    EXPECT_EQ(t["curves"], k == 0 ? nlohmann::json::array({"a_bottom", "a_right"}) : nlohmann::json::array({"b_top"}));
+    EXPECT_NE(t["problem"].get<std::string>().find("do not share"), std::string::npos);
+    EXPECT_EQ(t["vertices"].size(), 10u);
+    for (int v : t["vertices"]) {  // on y = 0, inside the other cycle's side
+      const auto& p = j["mesh"]["vertices"][static_cast<size_t>(v)];
+      EXPECT_NEAR(p[1].get<double>(), 0.0, 1e-9);
+      EXPECT_GT(p[0].get<double>(), 0.05);
+      EXPECT_LT(p[0].get<double>(), 1.0 + 1e-9);
+    }
+    EXPECT_EQ(j["cycles"][k]["t_junctions"], 10);
+    listed += static_cast<int>(t["vertices"].size());
+  }
+  EXPECT_EQ(listed, count);
+  // A network without any: an empty list, no per-cycle count, and watertight.
+  const auto square = nlohmann::json::parse(quadrangulate_endpoint(square_request(true), "application/json", {}).body);
+  EXPECT_EQ(square["t_junctions"], nlohmann::json::array());
+  EXPECT_FALSE(square["cycles"][0].contains("t_junctions"));
+  EXPECT_EQ(square["stats"]["t_junctions"], 0);
+  EXPECT_TRUE(square["stats"]["watertight"].get<bool>());
+}
+
 TEST(QuadrangulateEndpoint, ObjOutputKeepsQuads) {
   RequestContext ctx;
   ctx.format = OutputFormat::obj;

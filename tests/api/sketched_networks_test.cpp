@@ -3,6 +3,7 @@
 // full set with timings is in docs/design/networks.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -65,6 +66,12 @@ TEST_P(SketchedNetwork, QuadrangulatesWithValidQuads) {
   // The mesh's own check agrees with the reported numbers.
   const MeshCheck check = check_mesh(q.mesh);
   EXPECT_EQ(check.t_junctions, q.t_junctions);
+  EXPECT_EQ(check.watertight, q.watertight);
+  // Every T-junction left is listed where it is, with its reason.
+  size_t listed = 0;
+  for (const quad::TJunctionSide& t : q.t_junction_sides) listed += t.vertices.size();
+  EXPECT_EQ(listed, check.t_junction_vertices.size());
+  if (e.max_t_junctions == 0) EXPECT_TRUE(q.t_junction_sides.empty());
 }
 
 // Closed networks: every curve bounds two cycles, the mesh is watertight. The dress is a
@@ -203,6 +210,52 @@ TEST(SketchedNetworks, TransitionPatchesLeaveSewingMachineWatertight) {
     EXPECT_GT(p.face_count, 0);
   }
   EXPECT_EQ(transitions, after.transition_patches);
+}
+
+TEST(SketchedNetworks, TJunctionsLeftAreListedOnTheirSides) {
+  // sewing_machine with transition patches off: the pairs of sides the interval assignment
+  // leaves unequal are meshed over a resampled side. Each is listed with its patch, counts,
+  // curves and reason, and the mesh check's T-junction vertices are exactly theirs, on those
+  // curves.
+  const quad::CurveNetwork input = shared_network("sewing_machine");
+  quad::QuadrangulateOptions off;
+  off.transition_patches = false;
+  const quad::Quadrangulation q = quad::quadrangulate(input, off, Deadline(600));
+  const MeshCheck check = check_mesh(q.mesh);
+  ASSERT_GT(check.t_junctions, 0);
+  ASSERT_FALSE(q.t_junction_sides.empty());
+  Vec3 lo = q.mesh.vertices[0], hi = lo;
+  for (const Vec3& p : q.mesh.vertices) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double diagonal = (hi - lo).norm();
+  std::vector<int> listed;
+  std::vector<int> per_cycle(q.cycles.size(), 0);
+  for (const quad::TJunctionSide& t : q.t_junction_sides) {
+    EXPECT_EQ(t.reason, "transition patches off");
+    EXPECT_NE(t.problem.find("intervals"), std::string::npos) << t.problem;
+    ASSERT_GE(t.patch, 0);
+    ASSERT_LT(t.patch, static_cast<int>(q.patches.size()));
+    EXPECT_EQ(q.patches[static_cast<size_t>(t.patch)].cycle, t.cycle);
+    EXPECT_LT(t.intervals[0], t.intervals[1]);
+    EXPECT_FALSE(t.curves.empty());
+    for (int v : t.vertices) {  // on one of the side's curves
+      const Vec3& x = q.mesh.vertices[static_cast<size_t>(v)];
+      double best = 1e300;
+      for (int cv : t.curves) {
+        const Polyline3& pts = q.network.curves[static_cast<size_t>(cv)].points;
+        for (size_t i = 0; i + 1 < pts.size(); ++i) {
+          const Vec3 d = pts[i + 1] - pts[i];
+          const double s = std::clamp((x - pts[i]).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+          best = std::min(best, (x - (pts[i] + s * d)).norm());
+        }
+      }
+      EXPECT_LT(best, 1e-6 * diagonal) << v;
+    }
+    listed.insert(listed.end(), t.vertices.begin(), t.vertices.end());
+    per_cycle[static_cast<size_t>(t.cycle)] += static_cast<int>(t.vertices.size());
+  }
+  std::sort(listed.begin(), listed.end());
+  EXPECT_EQ(listed, check.t_junction_vertices);
+  for (size_t c = 0; c < q.cycles.size(); ++c) EXPECT_EQ(q.cycles[c].t_junctions, per_cycle[c]) << c;
 }
 
 TEST(SketchedNetworks, SpaceshipDoesNotDependOnTheSolversTimeBudget) {
