@@ -445,7 +445,7 @@ components:
             maxItems: 4
     QuadrangulateResponse:
       type: object
-      required: [mesh, patches, cycles, stats]
+      required: [mesh, patches, cycles, t_junctions, stats]
       properties:
         mesh: { $ref: "#/components/schemas/Mesh" }
         patches:
@@ -509,6 +509,50 @@ components:
                   present (true) only when the thesis' matching could not lay the cycle out
                   without folding and a simpler layout was used instead: one patch on its four
                   sharpest corners, or its sides halved round one vertex
+              t_junctions:
+                type: integer
+                minimum: 1
+                description: present when some of `t_junctions[].vertices` belong to this cycle; their number
+        t_junctions:
+          type: array
+          description: >-
+            where the mesh keeps T-junctions and why (empty when `stats.t_junctions` is 0);
+            together the entries' `vertices` are the `stats.t_junctions` vertices the mesh check
+            finds. One entry per pair of opposite patch sides meshed with different interval
+            counts (the coarser side resampled on its own), or per cycle for T-junctions on no
+            such side
+          items:
+            type: object
+            required: [cycle, patch, side, curves, intervals, vertices, reason, problem]
+            properties:
+              cycle: { type: integer, minimum: 0 }
+              patch: { type: integer, minimum: -1, description: "index into patches; -1 with `unshared boundary`" }
+              side: { type: integer, minimum: -1, maximum: 3, description: "the coarser side of the patch (side k runs from corner k); -1 with `unshared boundary`" }
+              curves:
+                type: array
+                description: ids of the curves the T-junction vertices lie on
+                items: { type: string }
+              intervals:
+                type: array
+                description: "[count of the coarser side as its neighbour meshes it, the finer count it is meshed with]; [0, 0] with `unshared boundary`"
+                items: { type: integer, minimum: 0 }
+                minItems: 2
+                maxItems: 2
+              vertices:
+                type: array
+                description: indices into mesh.vertices of its T-junctions
+                items: { type: integer, minimum: 0 }
+              reason:
+                type: string
+                description: >-
+                  why the pair of sides is not joined by a transition patch: both pairs of the
+                  patch's sides differ (`both pairs unequal`), the difference is odd (`odd
+                  mismatch`), the rows between them absorb less than the difference (`too few
+                  rows`), or transition patches are off (`transition patches off`); or the
+                  boundaries of two cycles run along each other on curves they do not share
+                  (`unshared boundary`; given cycles are not snapped)
+                enum: [transition patches off, both pairs unequal, odd mismatch, too few rows, unshared boundary]
+              problem: { type: string, description: "the reason in a sentence, with the counts and why the interval assignment left them unequal" }
         stats:
           type: object
           required: [cycles, patches, quads, vertices, irregular_vertices, t_junctions, watertight, solve_ms]
