@@ -47,6 +47,13 @@ request GET /readyz 200
 request GET /metrics 200
 request GET /openapi.yaml 200
 request POST /v1/quadrangulate 200 "${json[@]}" --data "$square"
+# Two given cycles along y = 0 on curves they do not share: a non-empty t_junctions list.
+request POST /v1/quadrangulate 200 "${json[@]}" --data '{"curves":[
+ {"id":"a","points":[[0,0,0],[1,0,0]]},{"id":"b","points":[[1,0,0],[1,1,0]]},
+ {"id":"c","points":[[1,1,0],[0,1,0]]},{"id":"d","points":[[0,1,0],[0,0,0]]},
+ {"id":"e","points":[[0,-1,0],[1.25,-1,0]]},{"id":"f","points":[[1.25,-1,0],[1.25,0,0]]},
+ {"id":"g","points":[[1.25,0,0],[0,0,0]]},{"id":"h","points":[[0,0,0],[0,-1,0]]}],
+ "cycles":[["a","b","c","d"],["e","f","g","h"]],"options":{"edge_length":0.1}}'
 request POST '/v1/quadrangulate?format=obj' 200 "${json[@]}" --data "$square"
 request POST '/v1/quadrangulate?format=glb' 200 "${json[@]}" --data "$square"
 request POST /v1/quadrangulate 400 "${json[@]}" --data '{"curves": ['
