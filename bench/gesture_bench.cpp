@@ -22,6 +22,8 @@
 //        emb_err2d      2D error of the answer's embedding on the embedded joints
 //        cand_near      mean over embedded joints of the distance of the nearest candidate
 //        cand_near_max  the largest of those
+//        tan_near       the same mean over tangent (contour) candidates only (1 when none)
+//        tan_far        joints with no tangent candidate within 4% of the truth
 //        e_truth        E_match of the nearest-candidate labelling; cov_truth its coverage
 //        e_truth_near   the least E_match with every joint within 4% of its true location
 //        e_chosen       E_match of the discrete embedding the pipeline picks; cov_chosen
@@ -215,7 +217,8 @@ void embedding_measures(benchmark::State& state, const StageCase& c) {
   const auto candidates = gesture::solution_space(input.costs, s, radii_px, c.options.space);
   input.candidates = &candidates;
   // Nearest candidate per joint, and the labels within 4% of the height of the truth.
-  double near_sum = 0.0, near_max = 0.0;
+  double near_sum = 0.0, near_max = 0.0, tan_sum = 0.0;
+  int tan_far = 0;
   std::vector<gesture::Candidate> nearest;
   std::vector<std::vector<int>> allowed(s.nodes());
   for (int n = 0; n < s.nodes(); ++n) {
@@ -226,6 +229,11 @@ void embedding_measures(benchmark::State& state, const StageCase& c) {
       if (d < (list[best].position - c.true2d[n]).norm()) best = k;
       if (d < 0.04 * c.height) allowed[n].push_back(static_cast<int>(k));
     }
+    double tan_d = 1e300;
+    for (int k = 0; k < candidates[n].grid_begin; ++k)
+      tan_d = std::min(tan_d, (list[k].position - c.true2d[n]).norm() / c.height);
+    tan_sum += std::min(tan_d, 1.0);
+    if (tan_d > 0.04) ++tan_far;
     if (allowed[n].empty()) allowed[n].push_back(static_cast<int>(best));
     const double d = (list[best].position - c.true2d[n]).norm() / c.height;
     near_sum += d;
@@ -234,6 +242,8 @@ void embedding_measures(benchmark::State& state, const StageCase& c) {
   }
   state.counters["cand_near"] = near_sum / s.nodes();
   state.counters["cand_near_max"] = near_max;
+  state.counters["tan_near"] = tan_sum / s.nodes();
+  state.counters["tan_far"] = tan_far;
   state.counters["e_truth"] = gesture::matching_energy(input, nearest);
   gesture::Embedding truth_like;
   truth_like.joints = nearest;
