@@ -13,6 +13,7 @@
 
 #include "core/errors.h"
 #include "core/geometry/exact_rescale.h"
+#include "core/geometry/polyline_search.h"
 #include "core/mesh/mesh_checks.h"
 #include "core/mesh/quad_quality.h"
 #include "core/mesh/untangle.h"
@@ -29,6 +30,13 @@
 
 namespace sketchlift::quad {
 namespace {
+
+/// Whether `x` lies within `tol` of a segment of `line`.
+bool near_polyline(const Vec3& x, const Polyline3& line, double tol) {
+  for (size_t i = 0; i + 1 < line.size(); ++i)
+    if (geometry::segment_distance_squared(x, line[i], line[i + 1]) <= tol * tol) return true;
+  return false;
+}
 
 // The pipeline (docs/design/quad_four_sided.md):
 //   cycles       validate curves, walk each cycle into a CycleBoundary
@@ -1235,20 +1243,11 @@ void Pipeline::report_t_junctions(const MeshCheck& check) {
   for (size_t pi = 0; pi < patches.size(); ++pi)
     if (!unsurfaced[static_cast<size_t>(patches[pi].cycle)]) patch_index[pi] = kept++;
   const double tol = 1e-7 * diagonal;
-  auto on_line = [&](const Vec3& x, const Polyline3& line) {
-    for (size_t i = 0; i + 1 < line.size(); ++i) {
-      const Vec3 d = line[i + 1] - line[i];
-      const double len2 = d.squaredNorm();
-      const double s = len2 > 0 ? std::clamp((x - line[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
-      if ((x - (line[i] + s * d)).norm() <= tol) return true;
-    }
-    return false;
-  };
   std::vector<std::vector<int>> found(unequal_sides.size());
   for (int v : check.t_junction_vertices) {
     const Vec3& x = result.mesh.vertices[static_cast<size_t>(v)];
     for (size_t k = 0; k < unequal_sides.size(); ++k) {
-      if (patch_index[static_cast<size_t>(unequal_sides[k].patch)] >= 0 && on_line(x, unequal_side_points[k])) {
+      if (patch_index[static_cast<size_t>(unequal_sides[k].patch)] >= 0 && near_polyline(x, unequal_side_points[k], tol)) {
         found[k].push_back(v);
         break;
       }
@@ -1289,14 +1288,7 @@ void Pipeline::report_unshared_t_junctions(const std::vector<char>& attributed) 
     for (const CurveRef& r : result.network.cycles[static_cast<size_t>(c)]) {
       const Polyline3& line = result.network.curves[static_cast<size_t>(r.curve)].points;
       const bool holds = std::any_of(t.vertices.begin(), t.vertices.end(), [&](int v) {
-        const Vec3& x = result.mesh.vertices[static_cast<size_t>(v)];
-        for (size_t i = 0; i + 1 < line.size(); ++i) {
-          const Vec3 d = line[i + 1] - line[i];
-          const double len2 = d.squaredNorm();
-          const double s = len2 > 0 ? std::clamp((x - line[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
-          if ((x - (line[i] + s * d)).norm() <= tol) return true;
-        }
-        return false;
+        return near_polyline(result.mesh.vertices[static_cast<size_t>(v)], line, tol);
       });
       if (holds && std::find(t.curves.begin(), t.curves.end(), r.curve) == t.curves.end()) t.curves.push_back(r.curve);
     }

@@ -43,6 +43,24 @@ struct Fixture {
   CostContext c;
 };
 
+/// A joint of radius 50 tangent to stroke 0 (y = 0) or 1 (y = 100) of two horizontal strokes,
+/// on their inner side, at the sample nearest x.
+Candidate between_strokes(const Fixture& f, int stroke, double x) {
+  const ContourSamples& s = f.samples;
+  int best = s.stroke_samples[stroke][0];
+  for (int k : s.stroke_samples[stroke])
+    if (std::abs(s.samples[k].point.x() - x) < std::abs(s.samples[best].point.x() - x)) best = k;
+  Candidate c;
+  c.sample = best;
+  c.side = s.samples[best].normal.y() * (stroke == 0 ? 1 : -1) > 0 ? 1 : -1;
+  c.contour = s.samples[best].contour;
+  c.chain = s.samples[best].chain;
+  c.radius = 50;
+  c.position = s.samples[best].point + c.side * 50.0 * s.samples[best].normal;
+  c.unary = circle_alignment(f.c, c.position, c.radius, false, &c.aligned);
+  return c;
+}
+
 TEST(CircleAlignment, ADrawnCircleOfRadiusRAttractsAJointOfRadiusR) {
   const Vec2 centre(150, 120);
   const double r = 40;
@@ -129,20 +147,7 @@ TEST(BoneCost, MatchedSamplesJoinTheTwoOutlinesOfOneLimb) {
   Fixture f(d);
   f.c.options.matched_contours = true;
   const ContourSamples& s = f.samples;
-  auto inside = [&](int stroke, double x) {
-    int best = s.stroke_samples[stroke][0];
-    for (int k : s.stroke_samples[stroke])
-      if (std::abs(s.samples[k].point.x() - x) < std::abs(s.samples[best].point.x() - x)) best = k;
-    Candidate c;
-    c.sample = best;
-    c.side = s.samples[best].normal.y() * (stroke == 0 ? 1 : -1) > 0 ? 1 : -1;
-    c.contour = s.samples[best].contour;
-    c.chain = s.samples[best].chain;
-    c.radius = 50;
-    c.position = s.samples[best].point + c.side * 50.0 * s.samples[best].normal;
-    c.unary = circle_alignment(f.c, c.position, c.radius, false, &c.aligned);
-    return c;
-  };
+  auto inside = [&](int stroke, double x) { return between_strokes(f, stroke, x); };
   const Candidate elbow = inside(0, 75), wrist = inside(1, 225);
   ASSERT_NEAR(elbow.position.y(), 50.0, 1e-6);
   ASSERT_NEAR(wrist.position.y(), 50.0, 1e-6);
@@ -189,17 +194,7 @@ TEST(BoneCost, MatchedChainsMakeTheTwoOutlinesOfOneLimbOneContour) {
   Fixture f(d);
   const ContourSamples& s = f.samples;
   auto tangent = [&](int stroke, double x) {
-    int best = s.stroke_samples[stroke][0];
-    for (int k : s.stroke_samples[stroke])
-      if (std::abs(s.samples[k].point.x() - x) < std::abs(s.samples[best].point.x() - x)) best = k;
-    Candidate c;
-    c.sample = best;
-    c.side = s.samples[best].normal.y() * (stroke == 0 ? 1 : -1) > 0 ? 1 : -1;
-    c.contour = s.samples[best].contour;
-    c.chain = s.samples[best].chain;
-    c.radius = 50;
-    c.position = s.samples[best].point + c.side * 50.0 * s.samples[best].normal;
-    c.unary = circle_alignment(f.c, c.position, c.radius, false, &c.aligned);
+    Candidate c = between_strokes(f, stroke, x);
     set_matched_chains(s, c);
     return c;
   };
