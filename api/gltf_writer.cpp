@@ -418,19 +418,18 @@ std::string write_posed_rig(std::string_view original, bool input_is_glb,
   }
   std::vector<std::string> buffers = buffer_bytes(doc, bin);
   const std::vector<char> changed = normalize_joint_weights(doc, buffers);
-  std::string bin_out(bin);
+  std::string bin_out;
   for (std::size_t b = 0; b < buffers.size(); ++b) {
     auto& buffer = doc["buffers"][b];
     const bool embedded = !buffer.contains("uri");
-    if (embedded) bin_out = buffers[b];
-    // Text output: the GLB-stored buffer becomes a data: URI of byteLength bytes.
-    if (changed[b] || (embedded && !options.binary)) {
+    if (embedded && options.binary) {
+      bin_out = buffers[b];
+    } else if (embedded || changed[b]) {
+      // Text output turns the GLB-stored buffer into a data: URI of byteLength bytes.
       const std::string data = buffers[b].substr(0, buffer["byteLength"].get<std::size_t>());
-      if (!embedded || !options.binary)
-        buffer["uri"] = "data:application/octet-stream;base64," + base64_encode(data);
+      buffer["uri"] = "data:application/octet-stream;base64," + base64_encode(data);
     }
   }
-  if (!options.binary) bin_out.clear();
   const std::string text = doc.dump();
   return options.binary ? make_glb(text, bin_out) : text;
 }

@@ -341,13 +341,8 @@ solve::QuadraticProgram step_program(const Pose3dInput& in, const Setup& st, con
     solve::LinearTerms terms;
     double value = 0.0;
     for (auto [n, coeff] : d.terms) {
-      const Vec3& xn = x[s.node_joint[n]];
-      value += coeff * xn.z();
-      for (int a : st.ancestors[n]) {
-        const Eigen::Matrix3d dz = minus_cross(xn - x[s.node_joint[a]]);
-        for (int c = 0; c < 3; ++c)
-          if (dz(2, c) != 0.0) terms.emplace_back(st.var[a] + c, coeff * dz(2, c));
-      }
+      value += coeff * x[s.node_joint[n]].z();
+      add_diff_terms(s, st, x, n, -1, Eigen::RowVector3d::UnitZ(), coeff, terms);
     }
     qp.add_inequality(terms, d.margin - value);
   }

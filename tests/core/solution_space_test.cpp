@@ -13,15 +13,10 @@
 namespace sketchlift::gesture {
 namespace {
 
-/// A closed square outline (0,0)-(200,200) drawn as four strokes, and a skeleton of two
-/// joints (radius 20) whose root is not a terminal.
-struct Square {
-  Square() {
-    const Vec2 c[4] = {Vec2(0, 0), Vec2(200, 0), Vec2(200, 200), Vec2(0, 200)};
-    for (int k = 0; k < 4; ++k) {
-      drawing.strokes.push_back({c[k], c[(k + 1) % 4]});
-      drawing.closed.push_back(false);
-    }
+/// A drawing with its samples and spatial indices wired into a CostContext.
+struct IndexedDrawing {
+  /// Samples and indexes `drawing` once its strokes are in.
+  void index() {
     samples = contour_samples(drawing);
     grid = std::make_unique<geometry::PointGrid2>(samples.points, samples.epsilon);
     strokes = std::make_unique<geometry::SegmentIndex2>(drawing.strokes, drawing.closed);
@@ -29,17 +24,30 @@ struct Square {
     costs.samples = &samples;
     costs.sample_grid = grid.get();
     costs.strokes = strokes.get();
-    skeleton.root = 0;
-    skeleton.node_joint = {0, 1};
-    skeleton.node_parent = {-1, 0};
-    skeleton.node_children = {{1}, {}};
-    skeleton.node_length = {0.0, 100.0};
   }
   Drawing drawing;
   ContourSamples samples;
   std::unique_ptr<geometry::PointGrid2> grid;
   std::unique_ptr<geometry::SegmentIndex2> strokes;
   CostContext costs;
+};
+
+/// A closed square outline (0,0)-(200,200) drawn as four strokes, and a skeleton of two
+/// joints (radius 20) whose root is not a terminal.
+struct Square : IndexedDrawing {
+  Square() {
+    const Vec2 c[4] = {Vec2(0, 0), Vec2(200, 0), Vec2(200, 200), Vec2(0, 200)};
+    for (int k = 0; k < 4; ++k) {
+      drawing.strokes.push_back({c[k], c[(k + 1) % 4]});
+      drawing.closed.push_back(false);
+    }
+    index();
+    skeleton.root = 0;
+    skeleton.node_joint = {0, 1};
+    skeleton.node_parent = {-1, 0};
+    skeleton.node_children = {{1}, {}};
+    skeleton.node_length = {0.0, 100.0};
+  }
   GestureSkeleton skeleton;
 };
 
@@ -81,25 +89,14 @@ TEST(SolutionSpace, EnclosureFilterDropsOnlyLocationsOutsideTheFigure) {
 
 /// Two closed rectangles (0,0)-(200,60) and (0,64)-(200,124), each one closed stroke: rigid
 /// parts drawn as separate shapes with a 4-unit gap between them (RobotExpressive's arms).
-struct TwoParts {
+struct TwoParts : IndexedDrawing {
   TwoParts() {
     for (double y0 : {0.0, 64.0}) {
       drawing.strokes.push_back({Vec2(0, y0), Vec2(200, y0), Vec2(200, y0 + 60), Vec2(0, y0 + 60)});
       drawing.closed.push_back(true);
     }
-    samples = contour_samples(drawing);
-    grid = std::make_unique<geometry::PointGrid2>(samples.points, samples.epsilon);
-    strokes = std::make_unique<geometry::SegmentIndex2>(drawing.strokes, drawing.closed);
-    costs.drawing = &drawing;
-    costs.samples = &samples;
-    costs.sample_grid = grid.get();
-    costs.strokes = strokes.get();
+    index();
   }
-  Drawing drawing;
-  ContourSamples samples;
-  std::unique_ptr<geometry::PointGrid2> grid;
-  std::unique_ptr<geometry::SegmentIndex2> strokes;
-  CostContext costs;
 };
 
 TEST(EscapingRays, AJointInTheGapBetweenTwoPartsIsEnclosed) {
