@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "api/errors.h"
+#include "api/gltf_constants.h"
 #include "api/gltf_writer.h"
 
 namespace sketchlift::api {
@@ -43,7 +44,7 @@ struct Locator {
   }
 };
 
-std::string at(const std::string& prefix, std::size_t i) { return prefix + "/" + std::to_string(i); }
+using gltf::at;
 
 std::uint32_t read_u32(std::string_view bytes, std::size_t offset) {
   std::uint32_t v = 0;

@@ -8,18 +8,18 @@
 #include <utility>
 
 #include "api/base64_decode.h"
+#include "api/gltf_constants.h"
 
 namespace sketchlift::api {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-constexpr int kFloat = 5126;
-constexpr int kUnsignedShort = 5123;
-constexpr int kUnsignedByte = 5121;
+using gltf::at;
+using gltf::kFloat;
+using gltf::kUnsignedByte;
+using gltf::kUnsignedShort;
 constexpr std::string_view kBase64Marker = ";base64,";
-
-std::string at(const std::string& prefix, std::size_t i) { return prefix + "/" + std::to_string(i); }
 
 template <typename T>
 T read_raw(const char* p) {

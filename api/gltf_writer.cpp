@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "api/gltf_constants.h"
 #include "api/gltf_reader.h"
 #include "api/gltf_weights.h"
 #include "api/request_context.h"
@@ -23,13 +24,12 @@ namespace {
 
 using Json = nlohmann::json;
 
-constexpr int kFloat = 5126;
-constexpr int kUnsignedShort = 5123;
-constexpr int kUnsignedInt = 5125;
-constexpr int kArrayBuffer = 34962;
-constexpr int kElementArrayBuffer = 34963;
-
-std::string at(const std::string& prefix, std::size_t i) { return prefix + "/" + std::to_string(i); }
+using gltf::at;
+using gltf::kArrayBuffer;
+using gltf::kElementArrayBuffer;
+using gltf::kFloat;
+using gltf::kUnsignedInt;
+using gltf::kUnsignedShort;
 
 void append_u32(std::string& out, std::uint32_t v) {
   for (int k = 0; k < 4; ++k) out.push_back(static_cast<char>((v >> (8 * k)) & 0xFF));
