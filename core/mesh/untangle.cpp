@@ -1,7 +1,8 @@
-// core/mesh/untangle.cpp — local Laplacian repair of folded quads.
+// core/mesh/untangle.cpp — local repair of folded quads: neighbour means, then Winslow.
 #include "core/mesh/untangle.h"
 
 #include <algorithm>
+#include <array>
 
 #include "core/mesh/quad_quality.h"
 
@@ -59,9 +60,70 @@ std::vector<char> neighbourhood(const PolyMesh& mesh, const std::vector<char>& f
   return in;
 }
 
-/// Smooths the free vertices of `gm` near its folded faces until none folds; returns the
-/// number of vertices moved, or -1 (and `gm` as it was) when the largest neighbourhood fails.
-int repair(GroupMesh& gm, const UntangleOptions& options) {
+/// The regular-grid stencil of a vertex with exactly four quads round it: its edge
+/// neighbours e[0..3] in cyclic order and the far corners d[k] of the quad between e[k]
+/// and e[k+1]. Absent (valid = false) at other vertices.
+struct GridStencil {
+  bool valid = false;
+  std::array<int, 4> e{}, d{};
+};
+
+/// Stencils of every vertex, from the faces round it chained edge to edge.
+std::vector<GridStencil> grid_stencils(const PolyMesh& mesh) {
+  struct Corner {
+    int next, opposite, prev;
+  };
+  std::vector<std::vector<Corner>> round(mesh.vertices.size());
+  for (const auto& f : mesh.faces) {
+    if (f.size() != 4) continue;
+    for (size_t k = 0; k < 4; ++k)
+      round[static_cast<size_t>(f[k])].push_back({f[(k + 1) % 4], f[(k + 2) % 4], f[(k + 3) % 4]});
+  }
+  std::vector<GridStencil> out(mesh.vertices.size());
+  for (size_t v = 0; v < round.size(); ++v) {
+    const std::vector<Corner>& c = round[v];
+    if (c.size() != 4) continue;
+    // Quad k+1 follows quad k across their shared edge: its `prev` is quad k's `next`.
+    std::array<int, 4> order{0, -1, -1, -1};
+    bool closed = true;
+    for (int k = 1; k < 4 && closed; ++k) {
+      order[static_cast<size_t>(k)] = -1;
+      for (int q = 0; q < 4; ++q)
+        if (c[static_cast<size_t>(q)].prev == c[static_cast<size_t>(order[static_cast<size_t>(k - 1)])].next)
+          order[static_cast<size_t>(k)] = q;
+      closed = order[static_cast<size_t>(k)] >= 0;
+    }
+    if (!closed || c[static_cast<size_t>(order[3])].next != c[static_cast<size_t>(order[0])].prev) continue;
+    GridStencil& s = out[v];
+    s.valid = true;
+    for (size_t k = 0; k < 4; ++k) {
+      s.e[k] = c[static_cast<size_t>(order[k])].next;
+      s.d[k] = c[static_cast<size_t>(order[(k + 1) % 4])].opposite;
+    }
+  }
+  return out;
+}
+
+/// One Winslow (inverse harmonic map) update of a grid vertex: the solution of
+/// a x_uu - 2 b x_uv + c x_vv = 0 for x with the metric of the present neighbours, u along
+/// e[0] -> e[2], v along e[1] -> e[3]. Unlike the neighbour mean it does not pull a grid
+/// across a concave boundary. Not in the thesis.
+Vec3 winslow_position(const PolyMesh& mesh, const GridStencil& s) {
+  const auto x = [&](int v) -> const Vec3& { return mesh.vertices[static_cast<size_t>(v)]; };
+  const Vec3 xu = 0.5 * (x(s.e[0]) - x(s.e[2])), xv = 0.5 * (x(s.e[1]) - x(s.e[3]));
+  const double a = xv.squaredNorm(), c = xu.squaredNorm(), b = xu.dot(xv);
+  // d[0] lies between +u and +v, d[1] between +v and -u, d[2] between -u and -v, d[3] between -v and +u.
+  const Vec3 xuv = 0.25 * (x(s.d[0]) - x(s.d[1]) + x(s.d[2]) - x(s.d[3]));
+  const double w = 2 * (a + c);
+  if (!(w > 0)) return Vec3::Zero();
+  return (a * (x(s.e[0]) + x(s.e[2])) + c * (x(s.e[1]) + x(s.e[3])) - 2 * b * xuv) / w;
+}
+
+/// Smooths the free vertices of `gm` near its folded faces until none folds, by the mean
+/// of their edge neighbours (or by the Winslow update at grid vertices when `winslow`);
+/// returns the number of vertices moved, or -1 (and `gm` as it was) when the largest
+/// neighbourhood fails.
+int repair(GroupMesh& gm, const std::vector<int>& rings_tried, int sweeps, bool winslow) {
   const std::vector<int> one(gm.mesh.faces.size(), 0);
   const std::vector<char> folded = folded_faces(gm.mesh, one);
   // Edge neighbours of every vertex, sorted and unique (deterministic sweeps).
@@ -76,17 +138,23 @@ int repair(GroupMesh& gm, const UntangleOptions& options) {
     std::sort(a.begin(), a.end());
     a.erase(std::unique(a.begin(), a.end()), a.end());
   }
+  const std::vector<GridStencil> stencils = winslow ? grid_stencils(gm.mesh) : std::vector<GridStencil>{};
   const std::vector<Vec3> original = gm.mesh.vertices;
-  for (int rings : options.rings) {
+  for (int rings : rings_tried) {
     const std::vector<char> region = neighbourhood(gm.mesh, folded, adjacent, rings);
     std::vector<int> free;
     for (size_t v = 0; v < region.size(); ++v)
       if (region[v] && !gm.fixed[v]) free.push_back(static_cast<int>(v));
-    for (int sweep = 0; sweep < options.sweeps && !free.empty(); ++sweep) {
+    for (int sweep = 0; sweep < sweeps && !free.empty(); ++sweep) {
       for (int v : free) {
+        Vec3& p = gm.mesh.vertices[static_cast<size_t>(v)];
+        if (winslow && stencils[static_cast<size_t>(v)].valid) {
+          p = winslow_position(gm.mesh, stencils[static_cast<size_t>(v)]);
+          continue;
+        }
         Vec3 sum = Vec3::Zero();
         for (int w : adjacent[static_cast<size_t>(v)]) sum += gm.mesh.vertices[static_cast<size_t>(w)];
-        gm.mesh.vertices[static_cast<size_t>(v)] = sum / static_cast<double>(adjacent[static_cast<size_t>(v)].size());
+        p = sum / static_cast<double>(adjacent[static_cast<size_t>(v)].size());
       }
       if (count_folded(folded_faces(gm.mesh, one)) == 0) return static_cast<int>(free.size());
     }
@@ -112,7 +180,8 @@ UntangleResult untangle_folds(PolyMesh& mesh, const std::vector<char>& fixed, co
   groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
   for (int g : groups) {
     GroupMesh gm = group_mesh(mesh, fixed, group, g);
-    const int moved = repair(gm, options);
+    int moved = repair(gm, options.rings, options.sweeps, false);
+    if (moved < 0 && options.winslow_sweeps > 0) moved = repair(gm, options.winslow_rings, options.winslow_sweeps, true);
     if (moved < 0) continue;
     for (size_t v = 0; v < gm.global.size(); ++v) mesh.vertices[static_cast<size_t>(gm.global[v])] = gm.mesh.vertices[v];
     out.moved += moved;

@@ -11,6 +11,12 @@ struct UntangleOptions {
   /// `sweeps` Gauss-Seidel sweeps before the next, larger one is tried. Ours.
   std::vector<int> rings{1, 2, 4, 8};
   int sweeps = 10;
+  /// When the neighbour means fail: the same neighbourhoods again from the original
+  /// positions, with the Winslow update at vertices with four quads round them (an elliptic
+  /// grid smoother that keeps grids inside concave boundaries), for up to `winslow_sweeps`
+  /// sweeps each. 0 turns it off. Ours.
+  std::vector<int> winslow_rings{2, 8, 32};
+  int winslow_sweeps = 60;
 };
 
 struct UntangleResult {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/geometry/loop_area.h"
 
 namespace sketchlift::quad {
 namespace {
@@ -99,6 +100,10 @@ CycleBoundary cycle_boundary(const CurveNetwork& network, int cycle_index,
   }
   out.length = s;
   if (!(out.length > 0)) throw InvalidInput(where, "cycle has zero length");
+  // A loop that runs back along itself bounds no surface; a sliver of any real width has
+  // an area far above this (1e-9 of its perimeter squared is a width of ~1e-9 of its length).
+  if (!(loop_vector_area(out.points).norm() > 1e-9 * out.length * out.length))
+    throw InvalidInput(where, "the cycle encloses no area: its curves run back along themselves");
   return out;
 }
 

@@ -150,7 +150,10 @@ Refinement refine_segmentation(const ClosedCurve& curve, const Segmentation& ini
   double best_cost = std::numeric_limits<double>::infinity();
   double best_worst = std::numeric_limits<double>::infinity();
   for (;;) {
-    if (cur.size() % 2 == 0 && (options.allow_disconnected || polychord_graph_connected(cur.partner))) {
+    // A quad layout needs at least four segments: one chord through a two-segment loop
+    // crosses nothing, so it bounds no quad.
+    if (cur.size() % 2 == 0 && cur.size() >= 4 &&
+        (options.allow_disconnected || polychord_graph_connected(cur.partner))) {
       best = cur;
       best_cost = cur.average;
       best_worst = cur.worst;

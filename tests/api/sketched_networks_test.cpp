@@ -81,7 +81,7 @@ TEST_P(SketchedNetwork, QuadrangulatesWithValidQuads) {
 // A found face that folds is left out and the rest laid out again without it, so its
 // neighbours' sides stay equal (no T-junction; the hole is its boundary). Iron has 36 faces,
 // all surfaced. Spaceship's strokes that stop short are extended
-// onto their targets and its over-traced ones consolidated (51 faces); 6 of its faces have no
+// onto their targets and its over-traced ones consolidated (51 faces); 5 of its faces have no
 // valid layout or fold, and are reported.
 INSTANTIATE_TEST_SUITE_P(Shared, SketchedNetwork,
                          ::testing::Values(Expected{"box", 30, 0, true, 0},
@@ -90,7 +90,7 @@ INSTANTIATE_TEST_SUITE_P(Shared, SketchedNetwork,
                                            Expected{"dress", 6, 0, true, 0},
                                            Expected{"iron", 36, 0, true, 0},
                                            Expected{"boat", 66, 2, true, 0},
-                                           Expected{"spaceship", 51, 6, true, 0},
+                                           Expected{"spaceship", 51, 5, true, 0},
                                            Expected{"sewing_machine", 34, 0, true, 0}),
                          [](const auto& info) { return std::string(info.param.name); });
 
@@ -125,12 +125,15 @@ TEST(SketchedNetworks, FoundFacesCoverTheDrawnCurves) {
   // Issue 11's measure: the share of input curve points within 0.5 % of the bbox diagonal
   // of the mesh. Dress was 0.25 (2 of its 6 faces found), iron 0.87. Boat was 0.875 while
   // junction normals were oriented along the shortest edges first (its cockpit was two
-  // faces over floor, walls and deck); what it still misses is in docs/design/networks.md.
+  // faces over floor, walls and deck); spaceship was 0.939 while a folded wing top that the
+  // neighbour means could not repair was left out; what they still miss is in
+  // docs/design/networks.md.
   struct Case {
     const char* name;
     double min_share;
   };
-  for (const Case& c : {Case{"dress", 0.999}, Case{"iron", 0.999}, Case{"torus", 0.999}, Case{"boat", 0.95}}) {
+  for (const Case& c : {Case{"dress", 0.999}, Case{"iron", 0.999}, Case{"torus", 0.999}, Case{"boat", 0.95},
+                        Case{"spaceship", 0.95}}) {
     const quad::CurveNetwork input = shared_network(c.name);
     const quad::Quadrangulation q = quad::quadrangulate(input, {}, Deadline(600));
     std::vector<Polyline3> curves;
@@ -261,15 +264,14 @@ TEST(SketchedNetworks, TJunctionsLeftAreListedOnTheirSides) {
 TEST(SketchedNetworks, SpaceshipDoesNotDependOnTheSolversTimeBudget) {
   // CBC's node limit is what stops it; its wall-clock limit is a safety bound. A budget too
   // small for the node limit (as a loaded machine makes any budget) is a deadline event,
-  // never a different network: 0.05 s gave 7 unsurfaced cycles instead of 6 and 2538 quads
-  // instead of 2242 when it silently kept CBC's incumbent.
+  // never a different network (silently keeping CBC's incumbent would give one).
   const quad::CurveNetwork input = shared_network("spaceship");
   quad::QuadrangulateOptions tiny, generous;
   tiny.intervals.solver_seconds = 0.05;
   generous.intervals.solver_seconds = 600.0;
   const quad::Quadrangulation d = quad::quadrangulate(input, {}, Deadline(600));
   const quad::Quadrangulation g = quad::quadrangulate(input, generous, Deadline(600));
-  EXPECT_EQ(d.unsurfaced_cycles - d.left_out_faces, 6);
+  EXPECT_EQ(d.unsurfaced_cycles - d.left_out_faces, 5);
   EXPECT_EQ(g.unsurfaced_cycles, d.unsurfaced_cycles);
   EXPECT_EQ(g.mesh.faces.size(), d.mesh.faces.size());
   EXPECT_TRUE(g.mesh.vertices == d.mesh.vertices);  // the same mesh, not only the same counts

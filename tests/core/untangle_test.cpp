@@ -3,8 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
+#include <random>
+#include <utility>
+#include <vector>
 
+#include "core/deadline.h"
 #include "core/mesh/quad_quality.h"
+#include "core/quad/cycle_layout.h"
+#include "tests/core/random_loops.h"
 
 namespace sketchlift {
 namespace {
@@ -103,3 +110,47 @@ TEST(Untangle, RepairNeverMovesAnotherGroupsVertices) {
 
 }  // namespace
 }  // namespace sketchlift
+
+namespace sketchlift::quad {
+namespace {
+
+TEST(Untangle, WinslowRepairsAGridTheNeighbourMeansLeaveFolded) {
+  // Loop 96 of the seeded random loops (on a wavy height field; its lower side dips and
+  // bulges): laid out as one Coons patch whose rows next to the dip cross, 3 folded
+  // quads at edge length 0.08. The neighbour means cannot unfold them; the Winslow pass does,
+  // leaving every vertex on the loop where it was.
+  std::mt19937 rng(20261224);
+  test::RandomLoop loop;
+  for (int i = 0; i <= 96; ++i) loop = test::random_loop(rng);
+  CycleLayoutOptions options;
+  options.fold_check_edge_length = 0.08;
+  const CycleLayout layout = cycle_layout(loop.points, {}, options, Deadline::never());
+  ASSERT_EQ(layout.patches.size(), 1u);
+  const PolyMesh folded = mesh_cycle_layout(layout, chord_intervals(layout, 0.08));
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& f : folded.faces)
+    for (size_t k = 0; k < f.size(); ++k) ++uses[std::minmax(f[k], f[(k + 1) % f.size()])];
+  std::vector<char> fixed(folded.vertices.size(), 0);
+  for (const auto& [edge, count] : uses)
+    if (count == 1) fixed[static_cast<size_t>(edge.first)] = fixed[static_cast<size_t>(edge.second)] = 1;
+  const std::vector<int> one(folded.faces.size(), 0);
+
+  PolyMesh means = folded;
+  UntangleOptions no_winslow;
+  no_winslow.winslow_sweeps = 0;
+  const UntangleResult m = untangle_folds(means, fixed, one, no_winslow);
+  EXPECT_EQ(m.folded_before, 3);
+  EXPECT_EQ(m.folded_after, 3);
+  EXPECT_TRUE(means.vertices == folded.vertices);  // all or nothing: put back
+
+  PolyMesh repaired = folded;
+  const UntangleResult w = untangle_folds(repaired, fixed, one);
+  EXPECT_EQ(w.folded_after, 0);
+  EXPECT_GT(w.moved, 0);
+  EXPECT_GT(quad_quality(repaired).min, 0.005);
+  for (size_t v = 0; v < fixed.size(); ++v)
+    if (fixed[v]) EXPECT_EQ(repaired.vertices[v], folded.vertices[v]) << v;
+}
+
+}  // namespace
+}  // namespace sketchlift::quad

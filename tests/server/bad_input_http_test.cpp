@@ -59,6 +59,8 @@ std::vector<BadInput> cases() {
        square_with(R"(,{"id":"e","points":[[5,5,0],[6,5,0],[6,6,0],[5,6,0],[5,5,0]]})",
                    R"([["a","b","c","d"],["e"]],"holes":[[0,1]])"),
        json_type, 422, "invalid-input", "/holes/0/1"},
+      {"cycle enclosing no area", square_with("", R"([["a","-a"]])"), json_type, 422, "invalid-input",
+       "/cycles/0"},
       {"a million points", million_points(), json_type, 413, "too-large", "/curves"},
       {"unsupported media type", "GIF89a", "image/gif", 415, "unsupported-media-type", ""},
       {"OBJ with a bad index", "v 0 0 0\nv 1 0 0\nl 1 7\n", "model/obj", 400, "parse-error", ""},
