@@ -95,6 +95,14 @@ double one_way_deviation(const SegmentShape& i, const Vec3& ti, const SegmentSha
   return count ? sum / count : kPi;
 }
 
+/// one_way_deviation(i, ti, j), memoised in `cache`.
+double cached_one_way(PairTermCache& cache, const SegmentShape& i, const Vec3& ti, const SegmentShape& j) {
+  const std::array<double, 7> key{i.from, i.to, ti.x(), ti.y(), ti.z(), j.from, j.to};
+  const auto [it, inserted] = cache.one_way.try_emplace(key, 0.0);
+  if (inserted) it->second = one_way_deviation(i, ti, j);
+  return it->second;
+}
+
 /// t rotated in the plane with normal `plane` to be orthogonal to `t_ref`, on the side of
 /// `prefer`.
 Vec3 orthogonal_in_plane(const Vec3& plane, const Vec3& t_ref, const Vec3& prefer) {
@@ -235,9 +243,11 @@ Eigen::MatrixXd matching_costs(const std::vector<SegmentShape>& shapes,
       if (auto hit = cache ? cache->bridge.find(bkey) : decltype(cache->bridge.end()){};
           cache && hit != cache->bridge.end()) {
         b = hit->second;
+      } else if (cache) {
+        b = std::max(cached_one_way(*cache, shapes[i], ti, shapes[j]), cached_one_way(*cache, shapes[j], tj, shapes[i]));
+        cache->bridge.emplace(bkey, b);
       } else {
         b = bridge_curvature(shapes[i], ti, shapes[j], tj);
-        if (cache) cache->bridge.emplace(bkey, b);
       }
       double rest = 0;
       const std::array<double, 4> key{shapes[i].from, shapes[i].to, shapes[j].from, shapes[j].to};

@@ -42,7 +42,10 @@ struct SegmentShape {
 
 /// Memo of the direction-independent part of c_ij (similarity and distance terms) keyed by
 /// the two segments' arc intervals; refinement re-evaluates the same pairs many times.
-/// Bridge curvatures are memoised too, keyed by both intervals and both directions.
+/// Bridge curvatures are memoised too, keyed by both intervals and both directions, and so
+/// is each of their two one-way deviations, keyed by its own segment's interval and
+/// direction and the other segment's interval (a pair whose one direction changed reuses
+/// the other half).
 struct PairTermCache {
   /// Hash of the keys' values (0 and -0 alike, as == has them).
   struct KeyHash {
@@ -55,6 +58,7 @@ struct PairTermCache {
   };
   std::unordered_map<std::array<double, 4>, double, KeyHash> rest;
   std::unordered_map<std::array<double, 10>, double, KeyHash> bridge;
+  std::unordered_map<std::array<double, 7>, double, KeyHash> one_way;
 };
 
 /// Shapes of every segment. The loop runs counter-clockwise about its vector-area normal,

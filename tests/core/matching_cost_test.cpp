@@ -104,5 +104,24 @@ TEST(MatchingCost, CachedCostsEqualFreshOnesAndHandBuiltShapesTheirOwn) {
   EXPECT_EQ(cache.rest.size(), 28u + 15u);  // 8 choose 2, then the 2 x 7 + 1 pairs of the two halves
 }
 
+TEST(MatchingCost, OneWayDeviationsAreReusedWhenOneDirectionTurns) {
+  Polyline3 loop = test::polygon2({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+  for (Vec3& p : loop) p.z() = 0.2 * (p.x() * p.x() - p.y() * p.y());
+  const ClosedCurve c = make_closed_curve(loop);
+  Segmentation seg;
+  for (int k = 0; k < 8; ++k) seg.breaks.push_back(c.length() * k / 8.0);
+  seg.locked.assign(8, 0);
+  PairTermCache cache;
+  const auto shapes = segment_shapes(c, seg);
+  auto t = initial_bridge_directions(shapes);
+  const Eigen::MatrixXd first = matching_costs(shapes, t, c.diameter(), {}, &cache);
+  EXPECT_EQ(cache.one_way.size(), 56u);  // both ways of the 28 pairs
+  t[0] = Vec3(t[0] + 0.3 * shapes[0].normal).normalized();
+  const Eigen::MatrixXd turned = matching_costs(shapes, t, c.diameter(), {}, &cache);
+  EXPECT_EQ(cache.one_way.size(), 56u + 7u);  // only segment 0's own deviations are new
+  EXPECT_TRUE(turned == matching_costs(shapes, t, c.diameter()));
+  EXPECT_FALSE(turned == first);
+}
+
 }  // namespace
 }  // namespace sketchlift::quad
