@@ -113,7 +113,7 @@ Vec3 orthogonal_in_plane(const Vec3& plane, const Vec3& t_ref, const Vec3& prefe
 }  // namespace
 
 std::vector<SegmentShape> segment_shapes(const ClosedCurve& curve, const Segmentation& seg,
-                                         const MatchingCostOptions& options) {
+                                         const MatchingCostOptions& options, PairTermCache* cache) {
   const int n = seg.size();
   const double len = curve.length();
   const Vec3 loop_normal = curve.area_normal();
@@ -121,6 +121,12 @@ std::vector<SegmentShape> segment_shapes(const ClosedCurve& curve, const Segment
   for (int k = 0; k < n; ++k) {
     SegmentShape& s = shapes[k];
     const double s0 = seg.start(k), s1 = seg.end(k, len);
+    if (cache) {
+      if (const auto it = cache->shape.find({s0, s1}); it != cache->shape.end()) {
+        s = it->second;
+        continue;
+      }
+    }
     s.samples = curve.sample(s0, s1, options.samples);
     s.start = s.samples.front();
     s.end = s.samples.back();
@@ -133,13 +139,23 @@ std::vector<SegmentShape> segment_shapes(const ClosedCurve& curve, const Segment
     s.chord = safe_normalized(s.end - s.start, safe_normalized(s.samples[1] - s.samples[0], Vec3::UnitX()));
     s.columns = geometry::point_columns(s.samples);
     s.runs = geometry::ball_runs(s.samples);
+    if (cache) cache->shape.emplace(std::array<double, 2>{s0, s1}, s);
   }
   for (int k = 0; k < n; ++k) {
     SegmentShape& s = shapes[k];
-    std::vector<const Polyline3*> sets{&s.samples};
-    if (n >= 2) sets.push_back(&shapes[(k + 1) % n].samples);
-    if (n >= 3) sets.push_back(&shapes[(k + n - 1) % n].samples);
-    s.plane_normal = best_fit_normal(sets, loop_normal);
+    const SegmentShape& next = shapes[(k + 1) % n];
+    const SegmentShape& prev = shapes[(k + n - 1) % n];
+    const std::array<double, 6> key{s.from, s.to, next.from, next.to, prev.from, prev.to};
+    const auto hit = cache && n >= 3 ? cache->plane.find(key) : decltype(cache->plane.end()){};
+    if (cache && n >= 3 && hit != cache->plane.end()) {
+      s.plane_normal = hit->second;
+    } else {
+      std::vector<const Polyline3*> sets{&s.samples};
+      if (n >= 2) sets.push_back(&next.samples);
+      if (n >= 3) sets.push_back(&prev.samples);
+      s.plane_normal = best_fit_normal(sets, loop_normal);
+      if (cache && n >= 3) cache->plane.emplace(key, s.plane_normal);
+    }
     const Vec3 f = s.chord - s.chord.dot(s.plane_normal) * s.plane_normal;
     s.normal = safe_normalized(s.plane_normal.cross(f), loop_normal.cross(s.chord).normalized());
   }

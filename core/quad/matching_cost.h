@@ -59,12 +59,19 @@ struct PairTermCache {
   std::unordered_map<std::array<double, 4>, double, KeyHash> rest;
   std::unordered_map<std::array<double, 10>, double, KeyHash> bridge;
   std::unordered_map<std::array<double, 7>, double, KeyHash> one_way;
+  /// Segment shapes without their planes, keyed by the segment's interval, and the
+  /// best-fit plane normals, keyed by the intervals of the segment, its next and its
+  /// previous neighbour (segment_shapes with a cache; loops of 3 or more segments).
+  std::unordered_map<std::array<double, 2>, SegmentShape, KeyHash> shape;
+  std::unordered_map<std::array<double, 6>, Vec3, KeyHash> plane;
 };
 
 /// Shapes of every segment. The loop runs counter-clockwise about its vector-area normal,
 /// which orients the local planes (thesis 3.2.1, "Bridge directions"). O(n samples).
+/// `cache` (one per curve and options) serves the shapes and planes of segments seen before.
 std::vector<SegmentShape> segment_shapes(const ClosedCurve& curve, const Segmentation& seg,
-                                         const MatchingCostOptions& options = {});
+                                         const MatchingCostOptions& options = {},
+                                         PairTermCache* cache = nullptr);
 
 /// Angle (radians, 0..2pi) inside the region at the corner where segment `a` ends and the
 /// next segment `b` starts: pi for a straight continuation, < pi convex, > pi reflex.

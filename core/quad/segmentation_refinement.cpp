@@ -17,7 +17,7 @@ MatchedSegmentation evaluate(const ClosedCurve& curve, const Segmentation& seg, 
                              const RefinementOptions& options, int depth, PairTermCache* cache) {
   MatchedSegmentation m;
   m.segmentation = seg;
-  m.shapes = segment_shapes(curve, seg, options.cost);
+  m.shapes = segment_shapes(curve, seg, options.cost, cache);
   m.directions = initial_bridge_directions(m.shapes, options.cost);
   m.cost = matching_costs(m.shapes, m.directions, diameter, options.cost, cache);
   if (options.adjust_costs) options.adjust_costs(m.shapes, m.cost);

@@ -104,6 +104,31 @@ TEST(MatchingCost, CachedCostsEqualFreshOnesAndHandBuiltShapesTheirOwn) {
   EXPECT_EQ(cache.rest.size(), 28u + 15u);  // 8 choose 2, then the 2 x 7 + 1 pairs of the two halves
 }
 
+TEST(MatchingCost, CachedShapesEqualFreshOnes) {
+  // The same L as above: shapes served from the cache are the fresh ones bit for bit.
+  Polyline3 loop = test::polygon2({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+  for (Vec3& p : loop) p.z() = 0.2 * (p.x() * p.x() - p.y() * p.y());
+  const ClosedCurve c = make_closed_curve(loop);
+  Segmentation seg;
+  for (int k = 0; k < 8; ++k) seg.breaks.push_back(c.length() * k / 8.0);
+  seg.locked.assign(8, 0);
+  PairTermCache cache;
+  for (const Segmentation& s : {seg, split_segment(seg, 3, c.length() * 3.5 / 8, c.length()), seg}) {
+    const auto fresh = segment_shapes(c, s);
+    const auto cached = segment_shapes(c, s, {}, &cache);
+    ASSERT_EQ(cached.size(), fresh.size());
+    for (size_t k = 0; k < fresh.size(); ++k) {
+      EXPECT_TRUE(cached[k].samples == fresh[k].samples);
+      EXPECT_TRUE(cached[k].plane_normal == fresh[k].plane_normal);
+      EXPECT_TRUE(cached[k].normal == fresh[k].normal);
+      EXPECT_TRUE(cached[k].centre == fresh[k].centre);
+      EXPECT_EQ(cached[k].length, fresh[k].length);
+    }
+  }
+  EXPECT_EQ(cache.shape.size(), 8u + 2u);  // the 8 segments, then the two halves of segment 3
+  EXPECT_EQ(cache.plane.size(), 8u + 4u);  // then the planes of 2, both halves and 4
+}
+
 TEST(MatchingCost, OneWayDeviationsAreReusedWhenOneDirectionTurns) {
   Polyline3 loop = test::polygon2({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
   for (Vec3& p : loop) p.z() = 0.2 * (p.x() * p.x() - p.y() * p.y());
