@@ -98,6 +98,13 @@ double best_alignment_scalar(const Vec3& p, const Vec3& t, const PointColumns& c
 }
 
 #ifdef SKETCHLIFT_AVX_SEARCH
+/// mask ? a : b per lane, for the all-ones or all-zeros lanes of a compare. (GCC lowers
+/// _mm256_blendv_pd under target("avx") lane by lane, through integer registers and
+/// branches.)
+__attribute__((target("avx"))) inline __m256d select(__m256d mask, __m256d a, __m256d b) {
+  return _mm256_or_pd(_mm256_and_pd(mask, a), _mm256_andnot_pd(mask, b));
+}
+
 /// Four lanes of the scalar loop. Padding lanes are NaN, fail `nd > eps` and count as -2,
 /// as a skipped point does; max_pd(v, best) keeps best unless v > best, as std::max(best, v).
 __attribute__((target("avx"))) double best_alignment_avx(const Vec3& p, const Vec3& t, const PointColumns& c,
@@ -113,7 +120,7 @@ __attribute__((target("avx"))) double best_alignment_avx(const Vec3& p, const Ve
     const __m256d sq = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
     const __m256d nd = _mm256_sqrt_pd(sq);
     const __m256d dot = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(tx, dx), _mm256_mul_pd(ty, dy)), _mm256_mul_pd(tz, dz));
-    const __m256d v = _mm256_blendv_pd(none, _mm256_div_pd(dot, nd), _mm256_cmp_pd(nd, e, _CMP_GT_OQ));
+    const __m256d v = select(_mm256_cmp_pd(nd, e, _CMP_GT_OQ), _mm256_div_pd(dot, nd), none);
     best = _mm256_max_pd(v, best);
   }
   alignas(32) double lanes[4];
