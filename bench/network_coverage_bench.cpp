@@ -17,12 +17,15 @@
 // finds on boat, car and spaceship (those the full run surfaces, holes aside; less any that
 // fold among the first k alone), given as explicit cycles, with QuadrangulateOptions::layout_threads = t: how the end-to-end time
 // grows with the number of cycles (issue 11), in wall time ("Time") and the CPU time of all
-// threads ("CPU"); counters cycles, quads, ms_per_cycle (wall).
+// threads ("CPU"); counters cycles, quads, ms_per_cycle (wall) and cpu_ms_per_cycle (all
+// threads), per run of the whole network divided by its cycles.
 // Run: build/bench/network_coverage_bench --benchmark_counters_tabular=true (the deadline is
 // 600 s wall: CPU time is the measure on a loaded machine)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -151,19 +154,32 @@ quad::CurveNetwork first_cycles(const quad::CurveNetwork& all, int k) {
   }
 }
 
+/// CPU time of every thread of the process so far.
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 void run_cycles(benchmark::State& state, const quad::CurveNetwork& all, int k, int threads) {
   const quad::CurveNetwork network = first_cycles(all, k);
   quad::QuadrangulateOptions options;
   options.layout_threads = threads;
   quad::Quadrangulation result;
+  double wall = 0, cpu = 0;
   for (auto _ : state) {
+    const auto w0 = std::chrono::steady_clock::now();
+    const double c0 = process_cpu_seconds();
     result = quad::quadrangulate(network, options, Deadline(600.0));
     benchmark::DoNotOptimize(result.mesh.faces.size());
+    cpu += process_cpu_seconds() - c0;
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   }
-  state.counters["cycles"] = static_cast<double>(network.cycles.size());
+  const double cycles = static_cast<double>(network.cycles.size());
+  state.counters["cycles"] = cycles;
   state.counters["quads"] = static_cast<double>(result.mesh.faces.size());
-  state.counters["ms_per_cycle"] = benchmark::Counter(
-      1e3 / static_cast<double>(network.cycles.size()), benchmark::Counter::kAvgIterations);
+  state.counters["ms_per_cycle"] = benchmark::Counter(1e3 * wall / cycles, benchmark::Counter::kAvgIterations);
+  state.counters["cpu_ms_per_cycle"] = benchmark::Counter(1e3 * cpu / cycles, benchmark::Counter::kAvgIterations);
 }
 
 const int registered = [] {
