@@ -139,7 +139,71 @@ bool has_avx() {
 }
 #endif
 
+#ifdef SKETCHLIFT_AVX_SEARCH
+/// segment_distance_squared(p, line[k + j], line[k + j + 1]) for j = 0..3, into out[j].
+__attribute__((target("avx"))) void four_segment_distances(const Vec3& p, const PointColumns& c, size_t k,
+                                                           double* out) {
+  const __m256d px = _mm256_set1_pd(p.x()), py = _mm256_set1_pd(p.y()), pz = _mm256_set1_pd(p.z());
+  const __m256d ax = _mm256_loadu_pd(&c.x[k]), ay = _mm256_loadu_pd(&c.y[k]), az = _mm256_loadu_pd(&c.z[k]);
+  const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(&c.x[k + 1]), ax);
+  const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(&c.y[k + 1]), ay);
+  const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(&c.z[k + 1]), az);
+  const __m256d len2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
+  const __m256d qx = _mm256_sub_pd(px, ax), qy = _mm256_sub_pd(py, ay), qz = _mm256_sub_pd(pz, az);
+  const __m256d q = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(qx, dx), _mm256_mul_pd(qy, dy)), _mm256_mul_pd(qz, dz));
+  const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+  const __m256d r = _mm256_div_pd(q, len2);
+  // std::clamp(r, 0, 1): r < 0 ? 0 : (1 < r ? 1 : r); 0 where len2 is not > 0.
+  const __m256d clamped = select(_mm256_cmp_pd(r, zero, _CMP_LT_OQ), zero, select(_mm256_cmp_pd(one, r, _CMP_LT_OQ), one, r));
+  const __m256d t = select(_mm256_cmp_pd(len2, zero, _CMP_GT_OQ), clamped, zero);
+  const __m256d ex = _mm256_sub_pd(_mm256_add_pd(ax, _mm256_mul_pd(t, dx)), px);
+  const __m256d ey = _mm256_sub_pd(_mm256_add_pd(ay, _mm256_mul_pd(t, dy)), py);
+  const __m256d ez = _mm256_sub_pd(_mm256_add_pd(az, _mm256_mul_pd(t, dz)), pz);
+  _mm256_storeu_pd(out, _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(ex, ex), _mm256_mul_pd(ey, ey)), _mm256_mul_pd(ez, ez)));
+}
+#endif
+
 }  // namespace
+
+double polyline_distance_squared(const Vec3& p, const Polyline3& line, const PointColumns& columns,
+                                 const BallRuns& runs, int& hint) {
+#ifdef SKETCHLIFT_AVX_SEARCH
+  const int segments = static_cast<int>(line.size()) - 1;
+  if (!has_avx() || segments < 1 || columns.points != static_cast<int>(line.size()))
+    return polyline_distance_squared(p, line, runs, hint);
+  hint = std::clamp(hint, 0, segments - 1);
+  const double p_slack = kSlack * p.cwiseAbs().maxCoeff();
+  int arg = hint;
+  double best = segment_distance_squared(p, line[static_cast<size_t>(hint)], line[static_cast<size_t>(hint) + 1]);
+  if (!(best < std::numeric_limits<double>::infinity())) best = std::numeric_limits<double>::infinity();
+  double d2[4];
+  for (int r = 0; r < runs.size(); ++r) {
+    const double within = runs.radius[static_cast<size_t>(r)] + std::sqrt(best) + p_slack;
+    if ((p - runs.centre[static_cast<size_t>(r)]).squaredNorm() > within * within) continue;
+    int k = runs.begin(r);
+    for (; k + 4 <= runs.end(r); k += 4) {  // segments k..k+3 end at point k+4 <= end(r)
+      four_segment_distances(p, columns, static_cast<size_t>(k), d2);
+      for (int j = 0; j < 4; ++j)
+        if (d2[j] < best) {
+          best = d2[j];
+          arg = k + j;
+        }
+    }
+    for (; k < runs.end(r); ++k) {
+      const double d = segment_distance_squared(p, line[static_cast<size_t>(k)], line[static_cast<size_t>(k) + 1]);
+      if (d < best) {
+        best = d;
+        arg = k;
+      }
+    }
+  }
+  hint = arg;
+  return best;
+#else
+  (void)columns;
+  return polyline_distance_squared(p, line, runs, hint);
+#endif
+}
 
 double best_alignment(const Vec3& p, const Vec3& t, const PointColumns& points, double eps) {
 #ifdef SKETCHLIFT_AVX_SEARCH

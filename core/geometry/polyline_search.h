@@ -50,6 +50,12 @@ struct PointColumns {
 
 PointColumns point_columns(const Polyline3& points);
 
+/// polyline_distance_squared with `columns` = point_columns(line): the same number and the
+/// same hint, the segments of a run measured four at a time with AVX where the CPU has it
+/// (segment_distance_squared's IEEE operations in its order; no fused multiply-add).
+double polyline_distance_squared(const Vec3& p, const Polyline3& line, const PointColumns& columns,
+                                 const BallRuns& runs, int& hint);
+
 /// The largest t.(x - p) / |x - p| over the points x with |x - p| > eps, or -2 when there is
 /// none: the number of the scalar loop (`d = x - p; nd = d.norm(); best = max(best,
 /// t.dot(d) / nd)`), evaluated four points at a time with AVX where the CPU has it (the same

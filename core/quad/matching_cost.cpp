@@ -43,7 +43,8 @@ Vec3 best_fit_normal(const std::vector<const Polyline3*>& sets, const Vec3& refe
 
 /// RMS closest-point distance from the affine image of `from` to `to`; `to` is walked
 /// backwards so that opposite sides of a cycle correspond end to end.
-double affine_residual(const Polyline3& from, const Polyline3& to, const geometry::BallRuns& runs) {
+double affine_residual(const Polyline3& from, const Polyline3& to, const geometry::PointColumns& columns,
+                       const geometry::BallRuns& runs) {
   const int m = static_cast<int>(std::min(from.size(), to.size()));
   Eigen::MatrixXd P(m, 3), Q(m, 3);
   for (int k = 0; k < m; ++k) {
@@ -61,7 +62,7 @@ double affine_residual(const Polyline3& from, const Polyline3& to, const geometr
   double sum = 0;
   for (int k = 0; k < m; ++k) {
     const Vec3 p = (T.row(k) + qm).transpose();
-    const double d = std::sqrt(geometry::polyline_distance_squared(p, to, runs, hint));
+    const double d = std::sqrt(geometry::polyline_distance_squared(p, to, columns, runs, hint));
     sum += d * d;
   }
   return std::sqrt(sum / m);
@@ -237,8 +238,9 @@ double segment_similarity(const SegmentShape& i, const SegmentShape& j, double d
   const double d = diameter > 0 ? diameter : 1;
   const double dl = std::fabs(i.length - j.length) / d;
   geometry::BallRuns si, sj;
-  const double L = 0.5 * (affine_residual(i.samples, j.samples, runs_of(j, sj)) +
-                          affine_residual(j.samples, i.samples, runs_of(i, si))) / d;
+  geometry::PointColumns ci, cj;
+  const double L = 0.5 * (affine_residual(i.samples, j.samples, columns_of(j, cj), runs_of(j, sj)) +
+                          affine_residual(j.samples, i.samples, columns_of(i, ci), runs_of(i, si))) / d;
   const double sigma2 = options.sigma * options.sigma;
   return 0.5 * dl + 0.5 * (1 - std::exp(-L * L / sigma2));
 }

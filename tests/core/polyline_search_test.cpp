@@ -72,10 +72,15 @@ TEST(PolylineSearch, ClosestSegmentEqualsBruteForceExactly) {
     Polyline3 queries = random_polyline(rng, 60, 0.05);
     for (int k = 0; k < n; k += 3) queries.push_back(line[static_cast<size_t>(k)]);
     queries.push_back(Vec3(1e3, -2e3, 5e2));
+    const PointColumns columns = point_columns(line);
     int hint = trial % 5 == 0 ? 1000 : 0;  // an out-of-range hint is clamped
+    int hint4 = hint;
     for (const Vec3& q : queries) {
       const double fast = polyline_distance_squared(q, line, runs, hint);
       ASSERT_EQ(fast, brute_distance_squared(q, line)) << "trial " << trial;
+      // Four segments at a time: the same number and the same closest segment.
+      ASSERT_EQ(polyline_distance_squared(q, line, columns, runs, hint4), fast) << "trial " << trial;
+      ASSERT_EQ(hint4, hint);
       ASSERT_GE(hint, 0);
       ASSERT_LT(hint, n - 1);
       ASSERT_EQ(segment_distance_squared(q, line[static_cast<size_t>(hint)], line[static_cast<size_t>(hint) + 1]), fast);
