@@ -43,7 +43,8 @@ Vec3 best_fit_normal(const std::vector<const Polyline3*>& sets, const Vec3& refe
 
 /// RMS closest-point distance from the affine image of `from` to `to`; `to` is walked
 /// backwards so that opposite sides of a cycle correspond end to end.
-double affine_residual(const Polyline3& from, const Polyline3& to, const geometry::BallRuns& runs) {
+double affine_residual(const Polyline3& from, const Polyline3& to, const geometry::PointColumns& columns,
+                       const geometry::BallRuns& runs) {
   const int m = static_cast<int>(std::min(from.size(), to.size()));
   Eigen::MatrixXd P(m, 3), Q(m, 3);
   for (int k = 0; k < m; ++k) {
@@ -61,7 +62,7 @@ double affine_residual(const Polyline3& from, const Polyline3& to, const geometr
   double sum = 0;
   for (int k = 0; k < m; ++k) {
     const Vec3 p = (T.row(k) + qm).transpose();
-    const double d = std::sqrt(geometry::polyline_distance_squared(p, to, runs, hint));
+    const double d = std::sqrt(geometry::polyline_distance_squared(p, to, columns, runs, hint));
     sum += d * d;
   }
   return std::sqrt(sum / m);
@@ -95,6 +96,14 @@ double one_way_deviation(const SegmentShape& i, const Vec3& ti, const SegmentSha
   return count ? sum / count : kPi;
 }
 
+/// one_way_deviation(i, ti, j), memoised in `cache`.
+double cached_one_way(PairTermCache& cache, const SegmentShape& i, const Vec3& ti, const SegmentShape& j) {
+  const std::array<double, 7> key{i.from, i.to, ti.x(), ti.y(), ti.z(), j.from, j.to};
+  const auto [it, inserted] = cache.one_way.try_emplace(key, 0.0);
+  if (inserted) it->second = one_way_deviation(i, ti, j);
+  return it->second;
+}
+
 /// t rotated in the plane with normal `plane` to be orthogonal to `t_ref`, on the side of
 /// `prefer`.
 Vec3 orthogonal_in_plane(const Vec3& plane, const Vec3& t_ref, const Vec3& prefer) {
@@ -105,7 +114,7 @@ Vec3 orthogonal_in_plane(const Vec3& plane, const Vec3& t_ref, const Vec3& prefe
 }  // namespace
 
 std::vector<SegmentShape> segment_shapes(const ClosedCurve& curve, const Segmentation& seg,
-                                         const MatchingCostOptions& options) {
+                                         const MatchingCostOptions& options, PairTermCache* cache) {
   const int n = seg.size();
   const double len = curve.length();
   const Vec3 loop_normal = curve.area_normal();
@@ -113,6 +122,12 @@ std::vector<SegmentShape> segment_shapes(const ClosedCurve& curve, const Segment
   for (int k = 0; k < n; ++k) {
     SegmentShape& s = shapes[k];
     const double s0 = seg.start(k), s1 = seg.end(k, len);
+    if (cache) {
+      if (const auto it = cache->shape.find({s0, s1}); it != cache->shape.end()) {
+        s = it->second;
+        continue;
+      }
+    }
     s.samples = curve.sample(s0, s1, options.samples);
     s.start = s.samples.front();
     s.end = s.samples.back();
@@ -125,13 +140,23 @@ std::vector<SegmentShape> segment_shapes(const ClosedCurve& curve, const Segment
     s.chord = safe_normalized(s.end - s.start, safe_normalized(s.samples[1] - s.samples[0], Vec3::UnitX()));
     s.columns = geometry::point_columns(s.samples);
     s.runs = geometry::ball_runs(s.samples);
+    if (cache) cache->shape.emplace(std::array<double, 2>{s0, s1}, s);
   }
   for (int k = 0; k < n; ++k) {
     SegmentShape& s = shapes[k];
-    std::vector<const Polyline3*> sets{&s.samples};
-    if (n >= 2) sets.push_back(&shapes[(k + 1) % n].samples);
-    if (n >= 3) sets.push_back(&shapes[(k + n - 1) % n].samples);
-    s.plane_normal = best_fit_normal(sets, loop_normal);
+    const SegmentShape& next = shapes[(k + 1) % n];
+    const SegmentShape& prev = shapes[(k + n - 1) % n];
+    const std::array<double, 6> key{s.from, s.to, next.from, next.to, prev.from, prev.to};
+    const auto hit = cache && n >= 3 ? cache->plane.find(key) : decltype(cache->plane.end()){};
+    if (cache && n >= 3 && hit != cache->plane.end()) {
+      s.plane_normal = hit->second;
+    } else {
+      std::vector<const Polyline3*> sets{&s.samples};
+      if (n >= 2) sets.push_back(&next.samples);
+      if (n >= 3) sets.push_back(&prev.samples);
+      s.plane_normal = best_fit_normal(sets, loop_normal);
+      if (cache && n >= 3) cache->plane.emplace(key, s.plane_normal);
+    }
     const Vec3 f = s.chord - s.chord.dot(s.plane_normal) * s.plane_normal;
     s.normal = safe_normalized(s.plane_normal.cross(f), loop_normal.cross(s.chord).normalized());
   }
@@ -213,8 +238,9 @@ double segment_similarity(const SegmentShape& i, const SegmentShape& j, double d
   const double d = diameter > 0 ? diameter : 1;
   const double dl = std::fabs(i.length - j.length) / d;
   geometry::BallRuns si, sj;
-  const double L = 0.5 * (affine_residual(i.samples, j.samples, runs_of(j, sj)) +
-                          affine_residual(j.samples, i.samples, runs_of(i, si))) / d;
+  geometry::PointColumns ci, cj;
+  const double L = 0.5 * (affine_residual(i.samples, j.samples, columns_of(j, cj), runs_of(j, sj)) +
+                          affine_residual(j.samples, i.samples, columns_of(i, ci), runs_of(i, si))) / d;
   const double sigma2 = options.sigma * options.sigma;
   return 0.5 * dl + 0.5 * (1 - std::exp(-L * L / sigma2));
 }
@@ -235,9 +261,11 @@ Eigen::MatrixXd matching_costs(const std::vector<SegmentShape>& shapes,
       if (auto hit = cache ? cache->bridge.find(bkey) : decltype(cache->bridge.end()){};
           cache && hit != cache->bridge.end()) {
         b = hit->second;
+      } else if (cache) {
+        b = std::max(cached_one_way(*cache, shapes[i], ti, shapes[j]), cached_one_way(*cache, shapes[j], tj, shapes[i]));
+        cache->bridge.emplace(bkey, b);
       } else {
         b = bridge_curvature(shapes[i], ti, shapes[j], tj);
-        if (cache) cache->bridge.emplace(bkey, b);
       }
       double rest = 0;
       const std::array<double, 4> key{shapes[i].from, shapes[i].to, shapes[j].from, shapes[j].to};

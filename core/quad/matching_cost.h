@@ -42,7 +42,10 @@ struct SegmentShape {
 
 /// Memo of the direction-independent part of c_ij (similarity and distance terms) keyed by
 /// the two segments' arc intervals; refinement re-evaluates the same pairs many times.
-/// Bridge curvatures are memoised too, keyed by both intervals and both directions.
+/// Bridge curvatures are memoised too, keyed by both intervals and both directions, and so
+/// is each of their two one-way deviations, keyed by its own segment's interval and
+/// direction and the other segment's interval (a pair whose one direction changed reuses
+/// the other half).
 struct PairTermCache {
   /// Hash of the keys' values (0 and -0 alike, as == has them).
   struct KeyHash {
@@ -55,12 +58,20 @@ struct PairTermCache {
   };
   std::unordered_map<std::array<double, 4>, double, KeyHash> rest;
   std::unordered_map<std::array<double, 10>, double, KeyHash> bridge;
+  std::unordered_map<std::array<double, 7>, double, KeyHash> one_way;
+  /// Segment shapes without their planes, keyed by the segment's interval, and the
+  /// best-fit plane normals, keyed by the intervals of the segment, its next and its
+  /// previous neighbour (segment_shapes with a cache; loops of 3 or more segments).
+  std::unordered_map<std::array<double, 2>, SegmentShape, KeyHash> shape;
+  std::unordered_map<std::array<double, 6>, Vec3, KeyHash> plane;
 };
 
 /// Shapes of every segment. The loop runs counter-clockwise about its vector-area normal,
 /// which orients the local planes (thesis 3.2.1, "Bridge directions"). O(n samples).
+/// `cache` (one per curve and options) serves the shapes and planes of segments seen before.
 std::vector<SegmentShape> segment_shapes(const ClosedCurve& curve, const Segmentation& seg,
-                                         const MatchingCostOptions& options = {});
+                                         const MatchingCostOptions& options = {},
+                                         PairTermCache* cache = nullptr);
 
 /// Angle (radians, 0..2pi) inside the region at the corner where segment `a` ends and the
 /// next segment `b` starts: pi for a straight continuation, < pi convex, > pi reflex.
