@@ -10,7 +10,8 @@
 //      the matched samples, thesis 5.5.3); SKETCHLIFT_GESTURE_TANGENT=N sets
 //      SolutionSpaceOptions::max_contour_candidates; SKETCHLIFT_GESTURE_ESCAPE=N sets
 //      SolutionSpaceOptions::max_escaping_rays (-1: no enclosure filter);
-//      SKETCHLIFT_GESTURE_MCHAIN=0/1 sets CostOptions::matched_chains.
+//      SKETCHLIFT_GESTURE_MCHAIN=0/1 sets CostOptions::matched_chains;
+//      SKETCHLIFT_GESTURE_MIN_COVERAGE=F sets EmbeddingOptions::min_coverage.
 //      SKETCHLIFT_GESTURE_SYMMETRY=W, _CONTACT=W, _SMOOTH=W set the Pose3dOptions weights
 //      of the 5.7 regularities (symmetry_weight, contact_weight, smooth_weight);
 //      SKETCHLIFT_GESTURE_SYMMETRY_DEG=D sets symmetry_degrees.
@@ -328,6 +329,8 @@ void run_case(benchmark::State& state, const std::string& file, const std::strin
     options.costs.matched_chains = std::atoi(k) != 0;
   if (const char* k = std::getenv("SKETCHLIFT_GESTURE_ESCAPE"))
     options.space.max_escaping_rays = std::atoi(k);
+  if (const char* k = std::getenv("SKETCHLIFT_GESTURE_MIN_COVERAGE"))
+    options.embedding.min_coverage = std::atof(k);
   if (const char* k = std::getenv("SKETCHLIFT_GESTURE_TANGENT"))
     options.space.max_contour_candidates = std::atoi(k);
   if (const char* k = std::getenv("SKETCHLIFT_GESTURE_SYMMETRY")) options.pose.symmetry_weight = std::atof(k);

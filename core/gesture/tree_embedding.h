@@ -1,7 +1,8 @@
 // core/gesture/tree_embedding.h — the discrete 2D skeleton embedding (thesis 5.5.4–5.5.5):
 // the matching energy E_match (eq. 5.4) minimised exactly over the skeleton tree for each
 // terminal assignment, assignments taken in increasing unary cost, accepted once the
-// embedding covers >= 85% of the contours without overlaps; plus its symmetric permutations.
+// embedding covers >= 90% of the contours (the thesis: 85%) without overlaps; plus its
+// symmetric permutations.
 #pragma once
 #include <vector>
 
@@ -28,7 +29,11 @@ struct EmbeddingOptions {
   /// stops early when a pass changes nothing. Ours (the bound).
   int sweeps = 2;
   double overlap_penalty = 10.0;  ///< thesis 5.5.4
-  double min_coverage = 0.85;     ///< thesis 5.5.4
+  /// An embedding is acceptable when it covers this fraction of the contour samples (thesis
+  /// 5.5.4: 85%). Ours: 90%, because our coverage is a distance (coverage_radii), looser
+  /// than the thesis' contour-segment association: a torso bone's radius reaches the
+  /// outlines of arms folded onto it, so embeddings that leave a limb unexplained pass 85%.
+  double min_coverage = 0.9;
   /// Between two embeddings that both miss the coverage or overlap: the cost per unit of
   /// coverage below min_coverage added to E_match + overlap penalty (1 per percentage
   /// point). Ours: the thesis' coverage is a stopping test; a greedy search needs a slope.

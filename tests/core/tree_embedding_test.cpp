@@ -100,5 +100,29 @@ TEST(EmbedSkeleton, KeepsTheEnergyMinimumWhenNoPlacementCoversMore) {
   EXPECT_NEAR(e.energy, 0.1 + 0.1 + 2.0, 1e-9);
 }
 
+TEST(EmbedSkeleton, AsksForNinetyPercentCoverage) {
+  TwoArms f;
+  // Terminal 2: on the right (both arms on one side), drawn 60 short at (60,10), which
+  // leaves the stroke's six samples x = 0..40 uncovered (45 of 51), or at its drawn place.
+  f.candidates[2].list = {f.candidates[2].list[3], f.candidates[2].list[3],
+                          f.candidates[2].list.back()};
+  f.candidates[2].list[1].position = Vec2(60, 10);
+  f.candidates[2].grid_begin = 3;
+  f.input.costs.options.foreshortening_sigma = 4.0;  // C_l of the short arm: 60^2 / 2 64^2
+  Embedding short_arm;
+  short_arm.joints = {f.candidates[0].list[0], f.candidates[1].list[3], f.candidates[2].list[1]};
+  evaluate_global(f.input, {}, short_arm);
+  EXPECT_NEAR(short_arm.coverage, 45.0 / 51.0, 1e-9);
+  // The short arm is cheaper (0.1 + 0.44 against 0.9) and meets the thesis' 85%, not 90%.
+  const Embedding e = embed_skeleton(f.input);
+  EXPECT_EQ(e.joints[2].position, Vec2(0, 10));
+  EXPECT_NEAR(e.energy, 0.1 + 0.9 + 2.0, 1e-9);
+  EmbeddingOptions thesis;
+  thesis.min_coverage = 0.85;
+  const Embedding loose = embed_skeleton(f.input, thesis);
+  EXPECT_EQ(loose.joints[2].position, Vec2(60, 10));
+  EXPECT_NEAR(loose.energy, 0.1 + 0.1 + 3600.0 / (2 * 64.0 * 64.0) + 2.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace sketchlift::gesture
