@@ -13,7 +13,10 @@
 //      SKETCHLIFT_GESTURE_MCHAIN=0/1 sets CostOptions::matched_chains.
 //      SKETCHLIFT_GESTURE_SYMMETRY=W, _CONTACT=W, _SMOOTH=W set the Pose3dOptions weights
 //      of the 5.7 regularities (symmetry_weight, contact_weight, smooth_weight);
-//      SKETCHLIFT_GESTURE_SYMMETRY_DEG=D sets symmetry_degrees.
+//      SKETCHLIFT_GESTURE_SYMMETRY_DEG=D sets symmetry_degrees; SKETCHLIFT_GESTURE_EV=W sets
+//      Pose3dOptions::foreshortening_weight (E_v against E_c), SKETCHLIFT_GESTURE_PARALLEL=W
+//      parallel_weight, SKETCHLIFT_GESTURE_PARALLEL_GAP=G parallel_max_gap;
+//      SKETCHLIFT_GESTURE_VIEWS=N sets PoseFromGestureOptions::views_lifted.
 //      SKETCHLIFT_GESTURE_STAGES=1 adds the stage measures against the ground truth (all as
 //      fractions of the height unless named otherwise):
 //        t2d_err3d      3D error of pose_3d fed the TRUE 2D joints (fitted view, true scale)
@@ -334,6 +337,9 @@ void run_case(benchmark::State& state, const std::string& file, const std::strin
   if (const char* k = std::getenv("SKETCHLIFT_GESTURE_SYMMETRY_DEG")) options.pose.symmetry_degrees = std::atof(k);
   if (const char* k = std::getenv("SKETCHLIFT_GESTURE_CONTACT")) options.pose.contact_weight = std::atof(k);
   if (const char* k = std::getenv("SKETCHLIFT_GESTURE_SMOOTH")) options.pose.smooth_weight = std::atof(k);
+  if (const char* k = std::getenv("SKETCHLIFT_GESTURE_EV")) options.pose.foreshortening_weight = std::atof(k);
+  if (const char* k = std::getenv("SKETCHLIFT_GESTURE_PARALLEL")) options.pose.parallel_weight = std::atof(k);
+  if (const char* k = std::getenv("SKETCHLIFT_GESTURE_PARALLEL_GAP")) options.pose.parallel_max_gap = std::atof(k);
   gesture::PoseFromGesture result;
   for (auto _ : state) {
     result = gesture::pose_from_gesture(rig, drawing, options, Deadline(60));

@@ -178,7 +178,8 @@ Setup make_setup(const Pose3dInput& in, const Pose3dOptions& o) {
   const double f_avg = f_sum / std::max<size_t>(1, st.bones.size());
   for (Bone& b : st.bones) {
     const double f = b.drawn.norm() / b.length;
-    b.w_v = f < f_avg ? std::exp(-(f - f_avg) * (f - f_avg) / (2 * o.sigma_f * o.sigma_f)) : 1.0;
+    b.w_v = o.foreshortening_weight *
+            (f < f_avg ? std::exp(-(f - f_avg) * (f - f_avg) / (2 * o.sigma_f * o.sigma_f)) : 1.0);
   }
   const double cos_par = std::cos(o.parallel_degrees * M_PI / 180.0);
   for (size_t a = 0; a < st.bones.size(); ++a)
@@ -186,6 +187,7 @@ Setup make_setup(const Pose3dInput& in, const Pose3dOptions& o) {
       const Bone &p = st.bones[a], &q = st.bones[c];
       if (p.parent == q.parent || p.parent == q.child || q.parent == p.child) continue;
       if (p.drawn.norm() < 0.3 * p.length || q.drawn.norm() < 0.3 * q.length) continue;
+      if (std::abs(p.drawn.norm() / p.length - q.drawn.norm() / q.length) > o.parallel_max_gap) continue;
       if (p.drawn.normalized().dot(q.drawn.normalized()) > cos_par) st.parallel.emplace_back(a, c);
     }
   add_mirror_pairs(s, st);

@@ -29,10 +29,19 @@ struct Pose3dOptions {
   int max_iterations = 60;
   double step_tolerance = 1e-6;     ///< stop when the largest rotation step is below (radians)
   double sigma_f = 0.2;             ///< sigma_f, eq. 5.7
+  /// Factor on E_v (eq. 5.6) against E_c, both divided by l^2. Ours: the thesis leaves the
+  /// units of the two terms unstated. With weight w a lone bone drawn at c of its length
+  /// settles at cos(tilt) = c / (1 - w w_v) and lies in the image plane when w w_v >= 1 - c,
+  /// so at 1 every bone foreshortened less than average (w_v = 1) is flattened; lower
+  /// weights lift exact 2D joints closer but drawn embeddings worse (docs/design/gesture.md).
+  double foreshortening_weight = 1.0;
   double parallel_degrees = 10.0;   ///< 5.7 parallelism: bones whose 2D directions agree within
   /// Weight of the parallelism term (thesis: enforced strictly; Ours: a strong soft term so
   /// that contradicting pairs cannot make the program infeasible).
   double parallel_weight = 1.0;
+  /// Parallel pairs must also be foreshortened alike: |f_a - f_b| (drawn over 3D length)
+  /// at most this (Ours; default: no limit, every 2D-parallel pair).
+  double parallel_max_gap = 1e9;
   /// 5.7 symmetry: after the first solve, mirror bone pairs (GestureSkeleton::symmetric_groups,
   /// the plane's normal through the two mirror subtrees' roots) whose 3D directions are
   /// mirror images within `symmetry_degrees` are made symmetric by a second solve with the

@@ -28,7 +28,7 @@ struct LiftError {
 /// with the true view and scale (`fitted_view`: the view fitted to the 2D torso instead)
 /// and compares every joint, after translation alignment, as fractions of the drawn height.
 LiftError lift(const std::string& file, const std::string& pose_name, double yaw_offset,
-               double pitch, bool fitted_view) {
+               double pitch, bool fitted_view, const Pose3dOptions& options = {}) {
   const rig::Rig rig = testing::shared_rig(file);
   const rig::JointRoles roles = rig::find_joint_roles(rig);
   contour::CharacterDrawingOptions o;
@@ -44,7 +44,7 @@ LiftError lift(const std::string& file, const std::string& pose_name, double yaw
   for (int n = 0; n < s.nodes(); ++n) in.embedding.push_back(truth.joints[s.node_joint[n]].head<2>());
   in.view = fitted_view ? fit_views(s, in.embedding, in.scale).front().rotation
                         : truth.fit.view.rotation;
-  const Pose3d p = solve_pose_3d(in);
+  const Pose3d p = solve_pose_3d(in, options);
   double lo = 1e300, hi = -1e300;
   for (const Vec3& q : truth.joints) { lo = std::min(lo, q.y()); hi = std::max(hi, q.y()); }
   std::vector<Vec3> bind;
@@ -77,9 +77,33 @@ TEST(Pose3dLift, RecoversLibraryPosesFromTheirExact2dJoints) {
         const std::string what = std::string(file) + " " + c.pose + " yaw+" +
                                  std::to_string(static_cast<int>(c.yaw)) +
                                  (fitted ? " fitted view" : " true view");
-        EXPECT_LT(e.lifted, 0.04) << what;
+        EXPECT_LT(e.lifted, 0.035) << what;
         EXPECT_LT(e.lifted, 0.4 * e.bind) << what;
       }
+}
+
+// A weaker foreshortening term and parallelism only between bones foreshortened alike let
+// the exact 2D joints tilt bones out of the image plane: on the crouch seen from the front
+// (thighs toward the viewer) and the twist seen from the side, measured 0.157 / 0.116 and
+// 0.073 / 0.066 with the defaults, 0.081 / 0.066 and 0.023 / 0.025 with the weaker cues
+// (RiggedFigure / CesiumMan). They stay off by default: on drawn embeddings they made the
+// answers worse (docs/design/gesture.md, "3D solver").
+TEST(Pose3dLift, WeakerForeshorteningLiftsForeshortenedBonesFromExact2d) {
+  Pose3dOptions weak;
+  weak.foreshortening_weight = 0.3;
+  weak.parallel_max_gap = 0.1;
+  struct Case {
+    const char* pose;
+    double yaw, pitch, bound;
+  };
+  for (const char* file : {"RiggedFigure.glb", "CesiumMan.glb"})
+    for (const Case& c : {Case{"crouching", 0, 5, 0.09}, Case{"twisting", 90, 0, 0.03}}) {
+      const double base = lift(file, c.pose, c.yaw, c.pitch, false).lifted;
+      const double lifted = lift(file, c.pose, c.yaw, c.pitch, false, weak).lifted;
+      const std::string what = std::string(file) + " " + c.pose;
+      EXPECT_LT(lifted, c.bound) << what;
+      EXPECT_LT(lifted, base - 0.03) << what;
+    }
 }
 
 }  // namespace
