@@ -1,12 +1,13 @@
 #include "core/quad/cycle_boundary.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <string>
 
 #include "core/errors.h"
-#include "core/geometry/loop_area.h"
 
 namespace sketchlift::quad {
 namespace {
@@ -100,11 +101,20 @@ CycleBoundary cycle_boundary(const CurveNetwork& network, int cycle_index,
   }
   out.length = s;
   if (!(out.length > 0)) throw InvalidInput(where, "cycle has zero length");
-  // A loop that runs back along itself bounds no surface; a sliver of any real width has
-  // an area far above this (1e-9 of its perimeter squared is a width of ~1e-9 of its length).
-  if (!(loop_vector_area(out.points).norm() > 1e-9 * out.length * out.length))
-    throw InvalidInput(where, "the cycle encloses no area: its curves run back along themselves");
   return out;
+}
+
+bool walks_back_along_itself(const Polyline3& points) {
+  const size_t m = points.size();
+  if (m < 2) return false;
+  const auto key = [](const Vec3& a, const Vec3& b) {
+    return std::array<double, 6>{a.x(), a.y(), a.z(), b.x(), b.y(), b.z()};
+  };
+  std::set<std::array<double, 6>> steps;
+  for (size_t k = 0; k < m; ++k) steps.insert(key(points[k], points[(k + 1) % m]));
+  for (size_t k = 0; k < m; ++k)
+    if (!steps.count(key(points[(k + 1) % m], points[k]))) return false;
+  return true;
 }
 
 }  // namespace sketchlift::quad

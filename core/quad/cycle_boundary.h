@@ -39,4 +39,10 @@ CycleBoundary cycle_boundary(const CurveNetwork& network, int cycle_index,
 /// there are no curves.
 double validate_curves(const CurveNetwork& network);
 
+/// True when every step of the closed loop `points` is walked again the other way (the
+/// same two points, reversed): a curve drawn out and back bounds no surface. A tube's seam
+/// walked both ways is a few steps of many, so a band still counts. Exact comparison: run it
+/// before any resampling.
+bool walks_back_along_itself(const Polyline3& points);
+
 }  // namespace sketchlift::quad

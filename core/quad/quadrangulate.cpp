@@ -445,6 +445,12 @@ void Pipeline::prepare_cycles() {
     left_out = std::move(search.left_out);
   } else {
     result.network = input;
+    for (size_t c = 0; c < input.cycles.size(); ++c)
+      if (walks_back_along_itself(
+              cycle_boundary(input, static_cast<int>(c), CycleBoundaryOptions{options.join_tolerance * input_diagonal})
+                  .points))
+        throw InvalidInput("/cycles/" + std::to_string(c),
+                           "the cycle encloses no area: it walks back along its own points");
   }
   diagonal = input.cycles.empty() ? validate_curves(result.network) : input_diagonal;
   densify_curves(result.network, diagonal);
