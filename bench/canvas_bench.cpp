@@ -23,6 +23,7 @@
 #include "api/contour_render.h"
 #include "api/svg_reader.h"
 #include "bench/shared_rigs.h"
+#include "bench/suite_views.h"
 #include "core/canvas/build_canvas.h"
 #include "core/eval/mesh_distance.h"
 #include "core/eval/silhouette_errors.h"
@@ -36,9 +37,7 @@ using namespace sketchlift;
 
 constexpr double kPi = 3.14159265358979323846;
 
-double front_yaw(const rig::JointRoles& r) {
-  return std::atan2(r.forward.x(), r.forward.z()) * 180.0 / kPi;
-}
+using bench::front_yaw;
 
 TriangleMesh triangulate(const PolyMesh& m) {
   TriangleMesh t;

@@ -51,6 +51,7 @@
 #include "api/contour_render.h"
 #include "api/svg_reader.h"
 #include "bench/shared_rigs.h"
+#include "bench/suite_views.h"
 #include "core/deadline.h"
 #include "core/eval/joint_error.h"
 #include "core/geometry/point_grid2.h"
@@ -66,36 +67,10 @@ namespace {
 
 using namespace sketchlift;
 
-struct ViewSpec {
-  const char* name;
-  double yaw_offset;  ///< degrees around the character from its front, toward its left
-  double pitch;
-};
-constexpr ViewSpec kViews[] = {{"front", 0, 5}, {"three_quarter", 45, 10}, {"side", 90, 0}};
-
-/// The quadruped's stance: each pair of mirror legs swings forward/back by 25 degrees about
-/// the axis joining the pair's hips, the tail and neck stay; built from structure only.
-rig::Pose quadruped_stance(const rig::Rig& rig) {
-  const gesture::GestureSkeleton s = gesture::gesture_skeleton(rig);
-  rig::Pose pose;
-  for (const auto& group : s.symmetric_groups) {
-    const int a = s.node_joint[group[0].first], b = s.node_joint[group[0].second];
-    const Vec3 axis = s.bind[a] - s.bind[b];
-    if (axis.norm() < 1e-9 || s.node_children[group[0].first].empty()) continue;
-    pose.rotations.push_back({a, rig::RotationFrame::World, rig::axis_angle(axis, 25 * M_PI / 180)});
-    pose.rotations.push_back({b, rig::RotationFrame::World, rig::axis_angle(axis, -25 * M_PI / 180)});
-  }
-  return pose;
-}
-
-double front_yaw(const rig::Rig& rig) {
-  try {
-    const rig::JointRoles r = rig::find_joint_roles(rig);
-    return std::atan2(r.forward.x(), r.forward.z()) * 180.0 / M_PI;
-  } catch (const Error&) {
-    return 0.0;  // glTF: the front faces +Z
-  }
-}
+using bench::front_yaw;
+using bench::kViews;
+using bench::quadruped_stance;
+using bench::ViewSpec;
 
 std::vector<Vec3> flat(std::vector<Vec3> p) {
   for (Vec3& q : p) q.z() = 0;

@@ -14,6 +14,7 @@
 
 #include "api/contour_render.h"
 #include "bench/shared_rigs.h"
+#include "bench/suite_views.h"
 #include "core/eval/joint_error.h"
 #include "core/rig/joint_roles.h"
 #include "core/rig/pose_library.h"
@@ -22,17 +23,9 @@ namespace {
 
 using namespace sketchlift;
 
-/// Camera yaw that looks at the character's front: the view direction is -forward.
-double front_yaw(const rig::JointRoles& r) {
-  return std::atan2(r.forward.x(), r.forward.z()) * 180.0 / M_PI;
-}
-
-struct ViewSpec {
-  const char* name;
-  double yaw_offset;  ///< degrees around the character from its front, toward its left
-  double pitch;
-};
-constexpr ViewSpec kViews[] = {{"front", 0, 5}, {"three_quarter", 45, 10}, {"side", 90, 0}};
+using bench::front_yaw;
+using bench::kViews;
+using bench::ViewSpec;
 
 void BM_GroundTruth(benchmark::State& state, const std::string& file, const std::string& pose_name,
                     int view_index) {

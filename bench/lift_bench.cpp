@@ -23,6 +23,7 @@
 #include "core/deadline.h"
 #include "core/gesture/pose_from_gesture.h"
 #include "bench/shared_rigs.h"
+#include "bench/suite_views.h"
 #include "core/contour/character_drawing.h"
 #include "core/errors.h"
 #include "core/eval/joint_error.h"
@@ -37,32 +38,10 @@ using namespace sketchlift;
 
 namespace {
 
-struct ViewSpec {
-  const char* name;
-  double yaw_offset, pitch;
-};
-constexpr ViewSpec kViews[] = {{"front", 0, 5}, {"three_quarter", 45, 10}, {"side", 90, 0}};
-
-rig::Pose quadruped_stance(const rig::Rig& rig) {
-  const gesture::GestureSkeleton s = gesture::gesture_skeleton(rig);
-  rig::Pose pose;
-  for (const auto& group : s.symmetric_groups) {
-    const int a = s.node_joint[group[0].first], b = s.node_joint[group[0].second];
-    const Vec3 axis = s.bind[a] - s.bind[b];
-    if (axis.norm() < 1e-9 || s.node_children[group[0].first].empty()) continue;
-    pose.rotations.push_back({a, rig::RotationFrame::World, rig::axis_angle(axis, 25 * M_PI / 180)});
-    pose.rotations.push_back({b, rig::RotationFrame::World, rig::axis_angle(axis, -25 * M_PI / 180)});
-  }
-  return pose;
-}
-
-Vec3 forward_of(const rig::Rig& rig) {
-  try {
-    return rig::find_joint_roles(rig).forward;
-  } catch (const Error&) {
-    return Vec3::UnitZ();
-  }
-}
+using bench::front_yaw;
+using bench::kViews;
+using bench::quadruped_stance;
+using bench::ViewSpec;
 
 double env(const char* name, double fallback) {
   const char* v = std::getenv(name);
@@ -94,8 +73,8 @@ int main(int argc, char** argv) {
     const rig::Rig rig = bench::shared_rig(file);
     const bool quad = std::string(file) == "Fox.glb";
     const gesture::GestureSkeleton s = gesture::gesture_skeleton(rig);
-    const Vec3 forward = forward_of(rig);
-    const double front = std::atan2(forward.x(), forward.z()) * 180.0 / M_PI;
+    const Vec3 forward = bench::forward_of(rig);
+    const double front = front_yaw(rig);
     const std::vector<std::string> poses =
         quad ? std::vector<std::string>{"stance"} : rig::pose_library_names();
     for (const std::string& pose_name : poses)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "core/quad/stable_matching.h"
 #include "quad_test_shapes.h"
 
@@ -77,17 +79,28 @@ TEST(MatchingCost, CylinderPieceBoundaryPairsOppositeSides) {
   EXPECT_EQ(m.matching.partner, (std::vector<int>{2, 3, 0, 1}));
 }
 
+/// An L on a saddle split into eight segments, then one segment split again (a refinement
+/// candidate), then the eight again: what the refinement's cache sees.
+struct SaddleLSegmentations {
+  ClosedCurve curve;
+  std::vector<Segmentation> in_turn;
+  SaddleLSegmentations() {
+    Polyline3 loop = test::polygon2({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+    for (Vec3& p : loop) p.z() = 0.2 * (p.x() * p.x() - p.y() * p.y());
+    curve = make_closed_curve(loop);
+    Segmentation seg;
+    for (int k = 0; k < 8; ++k) seg.breaks.push_back(curve.length() * k / 8.0);
+    seg.locked.assign(8, 0);
+    in_turn = {seg, split_segment(seg, 3, curve.length() * 3.5 / 8, curve.length()), seg};
+  }
+};
+
 TEST(MatchingCost, CachedCostsEqualFreshOnesAndHandBuiltShapesTheirOwn) {
-  // An L on a saddle, split into eight segments; then one segment split again, as a
-  // refinement candidate: the cache serves the unchanged pairs, bit for bit.
-  Polyline3 loop = test::polygon2({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
-  for (Vec3& p : loop) p.z() = 0.2 * (p.x() * p.x() - p.y() * p.y());
-  const ClosedCurve c = make_closed_curve(loop);
-  Segmentation seg;
-  for (int k = 0; k < 8; ++k) seg.breaks.push_back(c.length() * k / 8.0);
-  seg.locked.assign(8, 0);
+  // The cache serves the unchanged pairs, bit for bit.
+  const SaddleLSegmentations l;
+  const ClosedCurve& c = l.curve;
   PairTermCache cache;
-  for (const Segmentation& s : {seg, split_segment(seg, 3, c.length() * 3.5 / 8, c.length()), seg}) {
+  for (const Segmentation& s : l.in_turn) {
     const auto shapes = segment_shapes(c, s);
     const auto t = initial_bridge_directions(shapes);
     const Eigen::MatrixXd fresh = matching_costs(shapes, t, c.diameter());
@@ -105,15 +118,11 @@ TEST(MatchingCost, CachedCostsEqualFreshOnesAndHandBuiltShapesTheirOwn) {
 }
 
 TEST(MatchingCost, CachedShapesEqualFreshOnes) {
-  // The same L as above: shapes served from the cache are the fresh ones bit for bit.
-  Polyline3 loop = test::polygon2({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
-  for (Vec3& p : loop) p.z() = 0.2 * (p.x() * p.x() - p.y() * p.y());
-  const ClosedCurve c = make_closed_curve(loop);
-  Segmentation seg;
-  for (int k = 0; k < 8; ++k) seg.breaks.push_back(c.length() * k / 8.0);
-  seg.locked.assign(8, 0);
+  // Shapes served from the cache are the fresh ones bit for bit.
+  const SaddleLSegmentations l;
+  const ClosedCurve& c = l.curve;
   PairTermCache cache;
-  for (const Segmentation& s : {seg, split_segment(seg, 3, c.length() * 3.5 / 8, c.length()), seg}) {
+  for (const Segmentation& s : l.in_turn) {
     const auto fresh = segment_shapes(c, s);
     const auto cached = segment_shapes(c, s, {}, &cache);
     ASSERT_EQ(cached.size(), fresh.size());
