@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "core/geometry/loop_area.h"
 
 namespace sketchlift::quad {
 
@@ -76,7 +75,12 @@ double ClosedCurve::diameter() const {
 }
 
 Vec3 ClosedCurve::area_normal() const {
-  const Vec3 a = loop_vector_area(points);
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& p : points) centre += p;
+  centre /= static_cast<double>(points.size());
+  Vec3 a = Vec3::Zero();
+  for (size_t k = 0; k < points.size(); ++k)
+    a += (points[k] - centre).cross(points[(k + 1) % points.size()] - centre);
   const double norm = a.norm();
   return norm > 0 ? Vec3(a / norm) : Vec3(0, 0, 1);
 }

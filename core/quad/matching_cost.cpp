@@ -142,20 +142,21 @@ std::vector<SegmentShape> segment_shapes(const ClosedCurve& curve, const Segment
     s.runs = geometry::ball_runs(s.samples);
     if (cache) cache->shape.emplace(std::array<double, 2>{s0, s1}, s);
   }
+  // A plane is keyed by its three segments' intervals, which name them only from 3 on.
+  auto* planes = cache && n >= 3 ? &cache->plane : nullptr;
   for (int k = 0; k < n; ++k) {
     SegmentShape& s = shapes[k];
     const SegmentShape& next = shapes[(k + 1) % n];
     const SegmentShape& prev = shapes[(k + n - 1) % n];
     const std::array<double, 6> key{s.from, s.to, next.from, next.to, prev.from, prev.to};
-    const auto hit = cache && n >= 3 ? cache->plane.find(key) : decltype(cache->plane.end()){};
-    if (cache && n >= 3 && hit != cache->plane.end()) {
+    if (const auto hit = planes ? planes->find(key) : decltype(planes->end()){}; planes && hit != planes->end()) {
       s.plane_normal = hit->second;
     } else {
       std::vector<const Polyline3*> sets{&s.samples};
       if (n >= 2) sets.push_back(&next.samples);
       if (n >= 3) sets.push_back(&prev.samples);
       s.plane_normal = best_fit_normal(sets, loop_normal);
-      if (cache && n >= 3) cache->plane.emplace(key, s.plane_normal);
+      if (planes) planes->emplace(key, s.plane_normal);
     }
     const Vec3 f = s.chord - s.chord.dot(s.plane_normal) * s.plane_normal;
     s.normal = safe_normalized(s.plane_normal.cross(f), loop_normal.cross(s.chord).normalized());
